@@ -1,0 +1,85 @@
+#include "common.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "pkm/core/error.hpp"
+
+namespace pkm::cli {
+
+namespace {
+double to_number(const std::string& flag, const std::string& item) {
+  std::string s = item;
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.erase(s.begin());
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  if (s.empty()) throw InvalidInput(fmt::format("{}: empty value in '{}'", flag, item));
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) throw InvalidInput(fmt::format("{}: '{}' is not a number", flag, s));
+  if (!std::isfinite(v)) throw InvalidInput(fmt::format("{}: '{}' is not a finite number", flag, s));
+  return v;
+}
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t n) {
+  std::vector<double> v;
+  for (const auto& item : split(text, ',')) v.push_back(to_number(flag, item));
+  if (n > 0 && v.size() != n)
+    throw InvalidInput(fmt::format("{}: expected {} comma-separated numbers, got {} in '{}'", flag, n, v.size(), text));
+  return v;
+}
+
+Vec6 parse_wrench(const std::string& flag, const std::string& text) {
+  const auto v = parse_list(flag, text, 6);
+  Vec6 w;
+  for (int i = 0; i < 6; ++i) w(i) = v[static_cast<std::size_t>(i)];
+  if (w.squaredNorm() == 0) throw InvalidInput(fmt::format("{}: the wrench is zero; give Fx,Fy,Fz (N),Mx,My,Mz (N*mm)", flag));
+  return w;
+}
+
+std::vector<double> parse_range(const std::string& flag, const std::string& text) {
+  const auto parts = split(text, ':');
+  if (parts.size() != 3) throw InvalidInput(fmt::format("{}: expected FROM:TO:N, got '{}'", flag, text));
+  const double a = to_number(flag, parts[0]), b = to_number(flag, parts[1]);
+  const double nd = to_number(flag, parts[2]);
+  if (nd < 1 || nd != std::floor(nd) || nd > 1e5)
+    throw InvalidInput(fmt::format("{}: N must be a whole number from 1 to 100000, got '{}'", flag, parts[2]));
+  const auto n = static_cast<std::size_t>(nd);
+  if (n == 1 && a != b) throw InvalidInput(fmt::format("{}: N = 1 needs FROM == TO, got '{}'", flag, text));
+  if (n > 1 && !(b > a)) throw InvalidInput(fmt::format("{}: TO must be greater than FROM, got '{}'", flag, text));
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = n == 1 ? a : a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
+  return v;
+}
+
+double require_finite(const std::string& flag, double v) {
+  if (!std::isfinite(v)) throw InvalidInput(fmt::format("{}: value must be a finite number", flag));
+  return v;
+}
+
+bool stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
+
+std::string fmt_num(double v) {
+  if (v == 0) return "0";
+  const double a = std::abs(v);
+  if (a >= 1e-3 && a < 1e5) return fmt::format("{:.5g}", v);
+  return fmt::format("{:.4e}", v);
+}
+
+}  // namespace pkm::cli

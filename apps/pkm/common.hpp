@@ -1,0 +1,30 @@
+#pragma once
+// Parsing and validation of CLI values shared by subcommands. Every function throws
+// pkm::InvalidInput with a message naming the flag and the bad value.
+#include <string>
+#include <vector>
+
+#include "pkm/spatial/types.hpp"
+
+namespace pkm::cli {
+
+/// Comma-separated numbers, exactly `n` of them (n = 0: any count >= 1), all finite.
+std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t n = 0);
+
+/// "Fx,Fy,Fz,Mx,My,Mz" (N and N*mm) -> wrench.
+Vec6 parse_wrench(const std::string& flag, const std::string& text);
+
+/// "FROM:TO:N" -> N equally spaced values from FROM to TO inclusive (N >= 1; N = 1 needs
+/// FROM == TO).
+std::vector<double> parse_range(const std::string& flag, const std::string& text);
+
+/// A finite number.
+double require_finite(const std::string& flag, double v);
+
+/// True when stderr is a terminal (progress bars).
+bool stderr_is_tty();
+
+/// Formats a number for tables: 5 significant digits, scientific when small or large.
+std::string fmt_num(double v);
+
+}  // namespace pkm::cli

@@ -1,0 +1,59 @@
+// pkm: design analysis of parallel and hybrid kinematic machine tools. One CLI, one library;
+// each subcommand lives in its own cmd_<name>.cpp and registers itself.
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "command.hpp"
+#include "pkm/core/error.hpp"
+
+namespace pkm::cli {
+
+std::vector<Setup>& registry() {
+  static std::vector<Setup> r;
+  return r;
+}
+Command::Command(Setup setup) { registry().push_back(std::move(setup)); }
+
+std::vector<Study>& studies() {
+  static std::vector<Study> s;
+  return s;
+}
+StudyRegistrar::StudyRegistrar(Study s) { studies().push_back(std::move(s)); }
+
+}  // namespace pkm::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "pkm: design analysis of parallel and hybrid kinematic machine tools.\n"
+      "Units: mm, deg, N, N*mm unless a flag says otherwise. Exit codes: 0 ok, 2 invalid input,\n"
+      "3 pose unreachable or singular (or a solver failure)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pkm 0.1.0");
+  for (auto& setup : pkm::cli::registry()) setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const pkm::InvalidInput& e) {
+    fmt::print(stderr, "pkm: error: {}\n", e.what());
+    return 2;
+  } catch (const pkm::PoseError& e) {
+    fmt::print(stderr, "pkm: error ({}): {}\n", pkm::to_string(e.status()), e.what());
+    return 3;
+  } catch (const pkm::ToolError& e) {
+    fmt::print(stderr, "pkm: error: {}\n", e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pkm: internal error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,41 @@
+#pragma once
+/// \file A limb as the stiffness engine sees it at one pose: the wrenches it can carry,
+/// its elastic beam segments and its passive joints.
+#include <string>
+#include <vector>
+
+#include "pkm/beam/segment.hpp"
+#include "pkm/spatial/screw.hpp"
+
+namespace pkm::stiffness {
+
+/// A passive joint at one end of a limb: the rotation axes it frees (0..3) through `point`.
+/// A locked actuator is not a joint here: it is rigid and carries its actuation force.
+struct JointRotations {
+  std::string type;          ///< "U", "R", "S" (documentation only)
+  Vec3 point = Vec3::Zero();  ///< joint centre, world frame, mm
+  std::vector<Vec3> axes;     ///< unit rotation axes it frees, world frame
+};
+
+/// One limb at one pose (generic, allocates: for single evaluations, tests and FE decks).
+struct Limb {
+  std::string name;
+  /// Wrench basis about O (6 x k, unit wrenches in N and N*mm): the actuation and constraint
+  /// wrenches the limb transmits to the platform, in the machine's own (documented) order.
+  spatial::ScrewSet W_O;
+  std::vector<beam::Segment> segments;  ///< elastic segments in series, base to platform
+  JointRotations base_joint;            ///< passive joint where the limb meets the base
+  JointRotations tip_joint;             ///< passive joint where the limb meets the platform
+
+  /// Twists of every passive rotation, about O (6 x n).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> passive_twists() const;
+};
+
+/// k x k compliance of the limb in the basis W_O by strain energy, summed over its segments.
+Eigen::MatrixXd limb_compliance(const Limb& limb);
+
+/// The basis-free wrench system of the limb: the wrenches reciprocal to its passive joints,
+/// computed numerically (seed-000 note 10). Same span as W_O for a well-described limb.
+spatial::ScrewSet basis_from_joints(const Limb& limb);
+
+}  // namespace pkm::stiffness

@@ -1,0 +1,14 @@
+#include "pkm/core/error.hpp"
+
+namespace pkm {
+
+const char* to_string(PoseStatus s) {
+  switch (s) {
+    case PoseStatus::ok: return "ok";
+    case PoseStatus::unreachable: return "unreachable";
+    case PoseStatus::singular: return "singular";
+  }
+  return "unknown";
+}
+
+}  // namespace pkm

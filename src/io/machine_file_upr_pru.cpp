@@ -1,0 +1,61 @@
+#include <fmt/format.h>
+
+#include "pkm/io/machine_file.hpp"
+#include "yaml_reader.hpp"
+
+namespace pkm::io {
+
+std::string machine_type(const std::string& path) {
+  detail::YamlReader r(path);
+  const std::string t = r.text(r.root(), "", "machine");
+  r.finish();
+  return t;
+}
+
+machines::upr_pru::Model load_upr_pru(const std::string& path) {
+  detail::YamlReader r(path);
+  const auto& root = r.root();
+  r.only_keys(root, "", {"machine", "geometry", "limbs"});
+  const std::string type = r.text(root, "", "machine");
+  if (!type.empty() && type != machines::upr_pru::kName)
+    r.problem(root["machine"], fmt::format("machine is '{}', expected '{}'", type, machines::upr_pru::kName));
+  machines::upr_pru::Model m;
+  const YAML::Node g = r.child(root, "", "geometry");
+  r.only_keys(g, "geometry", {"l1", "l2", "l3", "l"});
+  m.l1 = r.number(g, "geometry", "l1", "mm");
+  m.l2 = r.number(g, "geometry", "l2", "mm");
+  m.l3 = r.number(g, "geometry", "l3", "mm");
+  m.l = r.number(g, "geometry", "l", "mm");
+  const YAML::Node limbs = r.child(root, "", "limbs");
+  r.only_keys(limbs, "limbs", {"upr", "pru"});
+  for (const char* name : {"upr", "pru"}) {
+    const std::string where = std::string("limbs.") + name;
+    const YAML::Node L = r.child(limbs, "limbs", name);
+    r.only_keys(L, where, {"d", "E", "G"});
+    const double d = r.number(L, where, "d", "mm");
+    beam::Material mat{r.number(L, where, "E", "N/mm^2"), r.number(L, where, "G", "N/mm^2")};
+    beam::Section sec;
+    if (std::isfinite(d) && d > 0) sec = beam::Section::solid_circle(d);
+    if (std::string(name) == "upr") {
+      m.upr_section = sec;
+      m.upr_material = mat;
+    } else {
+      m.pru_section = sec;
+      m.pru_material = mat;
+    }
+  }
+  r.finish();
+  try {
+    m.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(fmt::format("{}: {}", path, e.what()));
+  }
+  return m;
+}
+
+machines::upr_pru::Model resolve_upr_pru(const std::string& name_or_path) {
+  if (name_or_path == machines::upr_pru::kName) return machines::upr_pru::Model::table1();
+  return load_upr_pru(name_or_path);
+}
+
+}  // namespace pkm::io

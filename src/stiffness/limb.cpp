@@ -1,0 +1,32 @@
+#include "pkm/stiffness/limb.hpp"
+
+#include "pkm/core/error.hpp"
+
+namespace pkm::stiffness {
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> Limb::passive_twists() const {
+  const auto n = static_cast<Eigen::Index>(base_joint.axes.size() + tip_joint.axes.size());
+  Eigen::Matrix<double, 6, Eigen::Dynamic> T(6, n);
+  Eigen::Index c = 0;
+  for (const auto& a : base_joint.axes) T.col(c++) = spatial::revolute_twist(a, base_joint.point);
+  for (const auto& a : tip_joint.axes) T.col(c++) = spatial::revolute_twist(a, tip_joint.point);
+  return T;
+}
+
+Eigen::MatrixXd limb_compliance(const Limb& limb) {
+  require(!limb.segments.empty(), "limb " + limb.name + " has no elastic segment");
+  const Eigen::MatrixXd W = limb.W_O;
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(W.cols(), W.cols());
+  for (const auto& seg : limb.segments) {
+    const Mat3 F = seg.local_frame();
+    const Vec6 H = beam::section_compliance(seg.section, seg.material);
+    C += beam::segment_compliance(seg, F, H, W);
+  }
+  return C;
+}
+
+spatial::ScrewSet basis_from_joints(const Limb& limb) {
+  return spatial::reciprocal_wrenches(limb.passive_twists());
+}
+
+}  // namespace pkm::stiffness

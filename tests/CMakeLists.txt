@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per area folder (tests/<area>/*.cpp); tests/support holds shared helpers.
+file(GLOB PKM_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area_dir ${PKM_TEST_AREAS})
+  get_filename_component(area ${area_dir} NAME)
+  if(NOT IS_DIRECTORY ${area_dir} OR area STREQUAL "data" OR area STREQUAL "support"
+     OR area STREQUAL "cli")
+    continue()
+  endif()
+  if(area STREQUAL "mujoco" AND NOT PKM_WITH_MUJOCO)
+    continue()
+  endif()
+  file(GLOB area_sources CONFIGURE_DEPENDS ${area_dir}/*.cpp)
+  if(NOT area_sources)
+    continue()
+  endif()
+  add_executable(test_${area} ${area_sources})
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${area} PRIVATE pkm::pkm GTest::gtest_main GTest::gmock
+                        nlohmann_json::nlohmann_json pkm_warnings)
+  target_compile_definitions(test_${area} PRIVATE
+    PKM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PKM_BINARY="$<TARGET_FILE:pkm_cli>"
+    PKM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(area STREQUAL "mujoco")
+    target_include_directories(test_${area} PRIVATE ${MUJOCO_INCLUDE})
+    target_link_libraries(test_${area} PRIVATE ${MUJOCO_LIB})
+  endif()
+  add_dependencies(test_${area} pkm_cli)
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
+endforeach()
+
+# CLI behaviour (exit codes, outputs): shell-level tests driven by tests/cli/*.sh
+file(GLOB PKM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${PKM_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:pkm_cli> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endforeach()
