@@ -23,7 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot plplot-c++)
 
 add_library(pkm_warnings INTERFACE)
 target_compile_options(pkm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -1,0 +1,39 @@
+#pragma once
+/// \file Per-pose VSI of the 2-UPR-PRU for maps: allocation-free, with the constants of a
+/// (beta, z) row computed once. The PRU limb depends only on beta and z (its joints lie in the
+/// plane y = 0 and eq. 3 gives q3(beta, z)), so its stiffness is a row constant; the two UPR
+/// limbs are evaluated per gamma. Same model and results as limbs() + stiffness::evaluate().
+#include "pkm/machines/upr_pru/limbs.hpp"
+#include "pkm/stiffness/fixed.hpp"
+
+namespace pkm::machines::upr_pru {
+
+/// Constants of one (beta, z) row.
+struct VsiRow {
+  PoseStatus status = PoseStatus::ok;
+  double beta = 0, z = 0, cb = 1, sb = 0;
+  Vec3 o;          ///< platform origin (mm)
+  Vec3 u, n;       ///< platform u axis, constraint-couple axis
+  Vec6 W_O;        ///< the map's wrench moved from o to O
+  Mat6 K_pru;      ///< lower triangle of the PRU limb's K_O contribution
+};
+
+class VsiKernel {
+ public:
+  /// \param W_o the wrench at o (N, N*mm) for which the index is computed.
+  VsiKernel(const Model& m, const Vec6& W_o);
+
+  /// Fills the row constants for (beta rad, z mm).
+  void prepare_row(double beta, double z, VsiRow& row) const;
+
+  /// VSI (1/(N*mm)) at (row.beta, gamma rad, row.z); returns the pose status (kappa untouched
+  /// unless ok).
+  PoseStatus vsi(const VsiRow& row, double gamma, double& kappa) const;
+
+ private:
+  Model m_;
+  Vec6 W_o_;
+  Vec6 H_upr_, H_pru_;
+};
+
+}  // namespace pkm::machines::upr_pru

@@ -1,0 +1,59 @@
+#pragma once
+/// \file Grids over two task coordinates and parallel sweeps with a status per pose.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "pkm/core/error.hpp"
+
+namespace pkm::workspace {
+
+/// A scalar over an outer x inner grid; value[i * inner.size() + j] is at (outer[i], inner[j]).
+/// value is NaN wherever status is not ok.
+struct Map2D {
+  std::vector<double> outer, inner;
+  std::vector<double> value;
+  std::vector<PoseStatus> status;
+  std::size_t size() const { return outer.size() * inner.size(); }
+  std::size_t count(PoseStatus s) const;
+};
+
+/// Called now and then with (rows done, rows in all), from one thread.
+using Progress = std::function<void(std::size_t, std::size_t)>;
+
+/// Evaluates a map row by row on all cores (OpenMP). `prepare(outer, Row&)` computes the
+/// constants of a row once; `eval(const Row&, inner, double& value) -> PoseStatus` a pose. Each
+/// thread owns one Row, so the per-pose work does not allocate.
+template <class Row, class Prepare, class Eval>
+void sweep_rows(Map2D& map, const Prepare& prepare, const Eval& eval, const Progress& progress = {}) {
+  const std::size_t nr = map.outer.size(), nc = map.inner.size();
+  map.value.assign(nr * nc, 0.0);
+  map.status.assign(nr * nc, PoseStatus::ok);
+  std::atomic<std::size_t> done{0};
+  const long n_rows = static_cast<long>(nr);
+#pragma omp parallel
+  {
+    Row row;
+#pragma omp for schedule(dynamic, 2)
+    for (long i = 0; i < n_rows; ++i) {
+      const auto r = static_cast<std::size_t>(i);
+      prepare(map.outer[r], row);
+      double* v = map.value.data() + r * nc;
+      PoseStatus* s = map.status.data() + r * nc;
+      for (std::size_t j = 0; j < nc; ++j) {
+        double x = 0;
+        s[j] = eval(row, map.inner[j], x);
+        v[j] = s[j] == PoseStatus::ok ? x : std::numeric_limits<double>::quiet_NaN();
+      }
+      const std::size_t d = ++done;
+      if (progress && (d % 16 == 0 || d == nr)) {
+#pragma omp critical(pkm_progress)
+        progress(d, nr);
+      }
+    }
+  }
+}
+
+}  // namespace pkm::workspace

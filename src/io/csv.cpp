@@ -1,0 +1,39 @@
+#include "pkm/io/csv.hpp"
+
+#include <fmt/format.h>
+
+#include <vector>
+
+namespace pkm::io {
+
+std::string map_csv(const workspace::Map2D& map, const std::string& outer_name, const std::string& inner_name,
+                    const std::string& value_name, double coord_scale) {
+  const std::size_t nr = map.outer.size(), nc = map.inner.size();
+  std::vector<std::string> rows(nr);
+  const long n = static_cast<long>(nr);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (long ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    fmt::memory_buffer b;
+    b.reserve(nc * 40);
+    const double x = map.outer[i] * coord_scale;
+    for (std::size_t j = 0; j < nc; ++j) {
+      const std::size_t k = i * nc + j;
+      const double y = map.inner[j] * coord_scale;
+      if (map.status[k] == PoseStatus::ok)
+        fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},{:.10g},ok\n", x, y, map.value[k]);
+      else
+        fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},,{}\n", x, y, to_string(map.status[k]));
+    }
+    rows[i].assign(b.data(), b.size());
+  }
+  std::size_t total = 64;
+  for (const auto& r : rows) total += r.size();
+  std::string out;
+  out.reserve(total);
+  out += fmt::format("{},{},{},status\n", outer_name, inner_name, value_name);
+  for (const auto& r : rows) out += r;
+  return out;
+}
+
+}  // namespace pkm::io
