@@ -32,6 +32,20 @@ MatN<N> generalized_inertia(const std::array<RigidBody, B>& bodies, const std::a
   return M;
 }
 
+/// M v without forming M: sum Jv^T m (Jv v) + Jw^T I_w (Jw v) (N).
+template <int N, std::size_t B>
+VecN<N> generalized_inertia_times(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion,
+                                  const VecN<N>& v) {
+  VecN<N> F = VecN<N>::Zero();
+  for (std::size_t b = 0; b < B; ++b) {
+    const auto& mo = motion[b];
+    F.noalias() += mo.Jv.transpose() * (bodies[b].mass * (mo.Jv * v));
+    const Mat3 Iw = mo.R * bodies[b].inertia * mo.R.transpose();
+    F.noalias() += mo.Jw.transpose() * (Iw * (mo.Jw * v));
+  }
+  return F;
+}
+
 /// Generalized inertia force F* = sum Jv^T m (Jv u_dot + a_bias) + Jw^T (I (Jw u_dot +
 /// alpha_bias) + w x I w) for speeds u and their rates u_dot (N).
 template <int N, std::size_t B>

@@ -183,7 +183,7 @@ Mat3 link_rotation(const Model& m, const Kinematics& kin, int leg) {
 }
 
 Vec3 link_angular_velocity(const Model& m, const Kinematics& kin, int leg, const Vec3& p_dot) {
-  return detail::link_angular(m, kin, leg, p_dot).w;
+  return detail::link_angular(m, kin, leg, p_dot, 0.0).w;  // w does not depend on the bias
 }
 
 }  // namespace pkm::machines::ptt3_2r

@@ -15,7 +15,8 @@ struct LinkAngular {
 };
 
 /// Angular velocity Jacobian and bias of leg i's links, for platform velocity p_dot.
-inline LinkAngular link_angular(const Model& m, const Kinematics& kin, int i, const Vec3& p_dot) {
+/// `sdd_bias` = (J_dot p_dot)_i, the saddle acceleration at p_ddot = 0.
+inline LinkAngular link_angular(const Model& m, const Kinematics& kin, int i, const Vec3& p_dot, double sdd_bias) {
   const Vec3 u = m.u(i), t = m.t(i), ez = Vec3::UnitZ();
   const double L = m.link_length;
   const Vec3& n = kin.n[static_cast<std::size_t>(i)];
@@ -36,7 +37,6 @@ inline LinkAngular link_angular(const Model& m, const Kinematics& kin, int i, co
   const double alpha_dot = g_a.dot(n_dot), beta_dot = g_b.dot(n_dot);
   r.w = alpha_dot * t + beta_dot * a2;
   // Bias: n_ddot at p_ddot = 0 is D_dot p_dot / L, D_dot = e_z J_dot_i.
-  const double sdd_bias = jacobian_dot(kin, p_dot).row(i).dot(p_dot);
   const Vec3 n_dd_bias = ez * sdd_bias / L;
   const double nu_d = n_dot.dot(u), nz_d = n_dot.z(), nt_d = n_dot.dot(t);
   const Vec3 g_a_dot = (nz_d * u - nu_d * ez) / c2 - g_a * (2.0 * (nu * nu_d + nz * nz_d) / c2);
