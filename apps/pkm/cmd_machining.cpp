@@ -39,8 +39,9 @@ void run(const Options& o) {
 
 const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
-  auto* sub = app.add_subcommand("machining", "Machining benchmark of seed 001 on a 3PTT-2R (surface, spiral path, "
-                                              "inverse dynamics, coupling, figures)");
+  auto* sub = app.add_subcommand("machining",
+                                 "Machining benchmark of seed 001 on a 3PTT-2R (surface, spiral path, "
+                                 "inverse dynamics, coupling, figures)");
   sub->add_option("--machine", opt->machine, "built-in name '3ptt-2r' or a 3PTT-2R machine file (YAML)")
       ->capture_default_str();
   sub->add_option("--case", opt->case_name, "nominal (3 m/min, 1 rad/s), fast (12 m/min, 3 rad/s) or 3axis (3 m/min)")

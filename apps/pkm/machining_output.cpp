@@ -16,9 +16,10 @@ namespace ptt = pkm::machines::ptt3_2r;
 
 ptt::Model resolve_ptt3_2r_machine(const std::string& name_or_path) {
   if (name_or_path == ptt::kName) return ptt::Model::defaults();
-  throw InvalidInput(fmt::format("--machine: '{}' is not a known machine; the machining benchmark runs on the "
-                                 "built-in '3ptt-2r'",
-                                 name_or_path));
+  throw InvalidInput(
+      fmt::format("--machine: '{}' is not a known machine; the machining benchmark runs on the "
+                  "built-in '3ptt-2r'",
+                  name_or_path));
 }
 
 MachiningRun run_machining(const ptt::Model& model, const std::string& machine_label, const mc_::MachiningCase& mc,
@@ -46,20 +47,30 @@ constexpr double kmW_to_W = 1e-3;    // N*mm/s -> W
 constexpr double kNmm_to_J = 1e-3;   // N*mm -> J
 
 // Effort i in output units (N for screws, N m for the head).
-double out_effort(int i, double v) { return i < 3 ? v : v * kNmm_to_Nm; }
-std::string effort_key(int i) { return std::string(mc_::effort_name(i)) + (i < 3 ? "_N" : "_Nm"); }
+double out_effort(int i, double v) {
+  return i < 3 ? v : v * kNmm_to_Nm;
+}
+std::string effort_key(int i) {
+  return std::string(mc_::effort_name(i)) + (i < 3 ? "_N" : "_Nm");
+}
 
 const char* kParts[4] = {"grav", "inert", "cor", "cut"};
 const ptt::Vec5& part(const ptt::Effort& e, int p) {
   switch (p) {
-    case 0: return e.gravity;
-    case 1: return e.inertial;
-    case 2: return e.coriolis;
-    default: return e.external;
+    case 0:
+      return e.gravity;
+    case 1:
+      return e.inertial;
+    case 2:
+      return e.coriolis;
+    default:
+      return e.external;
   }
 }
 
-std::string pair_name(int i, int j) { return fmt::format("{}_{}", mc_::axis_name(i), mc_::axis_name(j)); }
+std::string pair_name(int i, int j) {
+  return fmt::format("{}_{}", mc_::axis_name(i), mc_::axis_name(j));
+}
 
 std::string trajectory_csv(const MachiningRun& run) {
   std::string out;
@@ -131,8 +142,7 @@ nlohmann::json machining_summary_json(const MachiningRun& run) {
   j["samples"] = s.samples;
   j["duration_s"] = s.duration;
   nlohmann::json ranges;
-  for (int i = 0; i < 5; ++i)
-    ranges[effort_key(i)] = {out_effort(i, s.effort_min(i)), out_effort(i, s.effort_max(i))};
+  for (int i = 0; i < 5; ++i) ranges[effort_key(i)] = {out_effort(i, s.effort_min(i)), out_effort(i, s.effort_max(i))};
   for (int i = 0; i < 3; ++i) ranges[fmt::format("s{}_mm", i + 1)] = {s.q_min(i), s.q_max(i)};
   ranges["th1_rad"] = {s.q_min(3), s.q_max(3)};
   ranges["th2_rad"] = {s.q_min(4), s.q_max(4)};
@@ -162,8 +172,9 @@ nlohmann::json machining_summary_json(const MachiningRun& run) {
                    {"max_pair", pair_name(s.coupling_max_i, s.coupling_max_j)},
                    {"max_normalized_by_pair", pairs},
                    {"cross_force_max_abs", per_effort(s.cross_force_max_abs)},
-                   {"definition", "|M_ij| / sqrt(M_ii M_jj) of the joint-space inertia in q = [s1 s2 s3 C A]; "
-                                  "cross force: sum_{j != i} M_ij q_ddot_j"}};
+                   {"definition",
+                    "|M_ij| / sqrt(M_ii M_jj) of the joint-space inertia in q = [s1 s2 s3 C A]; "
+                    "cross force: sum_{j != i} M_ij q_ddot_j"}};
   j["peak_power_W"] = s.peak_power * kmW_to_W;
   j["peak_axis_power_W"] = s.peak_axis_power * kmW_to_W;
   j["power_balance_residual_W"] = s.residual_max_abs * kmW_to_W;
@@ -291,7 +302,8 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
       p.x_label = "t (s)";
       p.y_label = i < 3 ? "force (N)" : "torque (N m)";
       for (int q = 0; q < 4; ++q)
-        p.series.push_back({part_label[q], t, col([&, i, q](const mc_::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
+        p.series.push_back(
+            {part_label[q], t, col([&, i, q](const mc_::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
       panels.push_back(std::move(p));
     }
     plot::line_figure(dir.path(prefix + "effort_split.png"), panels);
@@ -311,8 +323,9 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     c.y_label = "force (N)";
     for (int i = 0; i < 5; ++i)
       for (int j = i + 1; j < 5; ++j)
-        (j < 3 ? a : b).series.push_back(
-            {pair_name(i, j), t, col([i, j](const mc_::Sample& s) { return s.coupling(i, j); })});
+        (j < 3 ? a : b).series.push_back({pair_name(i, j), t, col([i, j](const mc_::Sample& s) {
+                                            return s.coupling(i, j);
+                                          })});
     for (int i = 0; i < 3; ++i)
       c.series.push_back({mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.cross_force(i); })});
     plot::line_figure(dir.path(prefix + "coupling.png"), {a, b, c});

@@ -43,7 +43,9 @@ CaseNumbers numbers(const machining::Summary& s) {
   return n;
 }
 
-std::string g(double v, int digits = 4) { return fmt::format("{:.{}g}", v, digits); }
+std::string g(double v, int digits = 4) {
+  return fmt::format("{:.{}g}", v, digits);
+}
 
 void run_study(const std::string& out_dir, const std::vector<std::string>& options) {
   for (const auto& o : options)
@@ -60,13 +62,14 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
   const NoteRef ref;
   std::string md;
   md += "# Seed 001 reproduced: machining simulation of the 3PTT-2R (Cai, Zhang, Yao 2015, Fig. 5)\n\n";
-  md += "Machine: the built-in `3ptt-2r` (geometry reading and masses of `notes/seed001-model.md`). Benchmark: even "
-        "asphere z = 100 mm - sag(r) (1/c = 400 mm, k = -1.5, A4 = 2 m^-3, r <= 100 mm), Archimedean spiral with "
-        "5 mm pitch from the pole to r = 100 mm, C rate limited near the pole, 1 s quintic ramp, 10 ms samples; "
-        "cutting force 30 N (12 N against the feed, 27.5 N along the upward normal). Tool tip on the surface; "
-        "platform from the head kinematics; inverse kinematics and rigid-body inverse dynamics at every sample. "
-        "Reproduce with `pkm reproduce seed001 --out DIR` or one case with "
-        "`pkm machining --machine 3ptt-2r --case nominal --out DIR`.\n\n";
+  md +=
+      "Machine: the built-in `3ptt-2r` (geometry reading and masses of `notes/seed001-model.md`). Benchmark: even "
+      "asphere z = 100 mm - sag(r) (1/c = 400 mm, k = -1.5, A4 = 2 m^-3, r <= 100 mm), Archimedean spiral with "
+      "5 mm pitch from the pole to r = 100 mm, C rate limited near the pole, 1 s quintic ramp, 10 ms samples; "
+      "cutting force 30 N (12 N against the feed, 27.5 N along the upward normal). Tool tip on the surface; "
+      "platform from the head kinematics; inverse kinematics and rigid-body inverse dynamics at every sample. "
+      "Reproduce with `pkm reproduce seed001 --out DIR` or one case with "
+      "`pkm machining --machine 3ptt-2r --case nominal --out DIR`.\n\n";
   md += "## The three cases\n\n";
   md += "| quantity | nominal | fast | 3axis |\n|---|---|---|---|\n";
   auto row = [&](const std::string& label, auto f) {
@@ -74,14 +77,12 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
     for (const auto& r : runs) md += " | " + f(r);
     md += " |\n";
   };
-  row("feed (m/min), C-rate limit (rad/s), head",
-      [](const MachiningRun& r) {
-        return fmt::format("{:g}, {:g}, {}", r.mc.law.feed * 0.06, r.mc.law.c_rate_max,
-                           r.mc.axes == machining::ToolAxes::five_axis ? "5-axis" : "3-axis");
-      });
-  row("duration (s), samples", [](const MachiningRun& r) {
-    return fmt::format("{:.2f}, {}", r.summary.duration, r.summary.samples);
+  row("feed (m/min), C-rate limit (rad/s), head", [](const MachiningRun& r) {
+    return fmt::format("{:g}, {:g}, {}", r.mc.law.feed * 0.06, r.mc.law.c_rate_max,
+                       r.mc.axes == machining::ToolAxes::five_axis ? "5-axis" : "3-axis");
   });
+  row("duration (s), samples",
+      [](const MachiningRun& r) { return fmt::format("{:.2f}, {}", r.summary.duration, r.summary.samples); });
   row("screw forces F1..F3 (N)", [](const MachiningRun& r) {
     const auto n = numbers(r.summary);
     return fmt::format("{:.1f} .. {:.1f}", n.f_min, n.f_max);
@@ -94,34 +95,40 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
     const auto n = numbers(r.summary);
     return fmt::format("{:.3f} .. {:.3f}", n.ta_min, n.ta_max);
   });
-  row("max gravity part, screws (N)", [](const MachiningRun& r) { return fmt::format("{:.1f}", numbers(r.summary).grav_max); });
-  row("max inertial part M q'', screws (N)", [](const MachiningRun& r) { return fmt::format("{:.2f}", numbers(r.summary).inert_max); });
-  row("max Coriolis part C q', screws (N)", [](const MachiningRun& r) { return fmt::format("{:.2f}", numbers(r.summary).cor_max); });
-  row("max cutting part, screws (N)", [](const MachiningRun& r) { return fmt::format("{:.1f}", numbers(r.summary).cut_max); });
+  row("max gravity part, screws (N)",
+      [](const MachiningRun& r) { return fmt::format("{:.1f}", numbers(r.summary).grav_max); });
+  row("max inertial part M q'', screws (N)",
+      [](const MachiningRun& r) { return fmt::format("{:.2f}", numbers(r.summary).inert_max); });
+  row("max Coriolis part C q', screws (N)",
+      [](const MachiningRun& r) { return fmt::format("{:.2f}", numbers(r.summary).cor_max); });
+  row("max cutting part, screws (N)",
+      [](const MachiningRun& r) { return fmt::format("{:.1f}", numbers(r.summary).cut_max); });
   row("share of non-gravity screw effort: inertial / Coriolis / cutting", [](const MachiningRun& r) {
     return fmt::format("{:.1f} % / {:.1f} % / {:.1f} %", 100 * r.summary.inertial_share, 100 * r.summary.coriolis_share,
                        100 * r.summary.cutting_share);
   });
-  row("Coriolis share, peak over peak", [](const MachiningRun& r) { return fmt::format("{:.1f} %", 100 * r.summary.coriolis_share_peak); });
+  row("Coriolis share, peak over peak",
+      [](const MachiningRun& r) { return fmt::format("{:.1f} %", 100 * r.summary.coriolis_share_peak); });
   row("max normalised coupling (pair)", [](const MachiningRun& r) {
     return fmt::format("{:.3f} ({}-{})", r.summary.coupling_max_offdiag, machining::axis_name(r.summary.coupling_max_i),
                        machining::axis_name(r.summary.coupling_max_j));
   });
-  row("max coupling force on a screw (N)", [](const MachiningRun& r) {
-    return fmt::format("{:.2f}", r.summary.cross_force_max_abs.head<3>().maxCoeff());
-  });
-  row("peak actuator power (W)", [](const MachiningRun& r) { return fmt::format("{:.3f}", r.summary.peak_power * 1e-3); });
+  row("max coupling force on a screw (N)",
+      [](const MachiningRun& r) { return fmt::format("{:.2f}", r.summary.cross_force_max_abs.head<3>().maxCoeff()); });
+  row("peak actuator power (W)",
+      [](const MachiningRun& r) { return fmt::format("{:.3f}", r.summary.peak_power * 1e-3); });
   row("power-balance residual, max / rms (W)", [](const MachiningRun& r) {
     return fmt::format("{:.2e} / {:.2e}", r.summary.residual_max_abs * 1e-3, r.summary.residual_rms * 1e-3);
   });
   row("residual / peak power", [](const MachiningRun& r) {
     return fmt::format("{:.1e}", r.summary.peak_power > 0 ? r.summary.residual_max_abs / r.summary.peak_power : 0.0);
   });
-  md += "\nShares: sum over time and the three screws of |part| over the sum of |tau - G|; the parts partly "
-        "cancel (inertial against cutting), so the three shares can add up to more than 100 %. Coupling: "
-        "|M_ij| / sqrt(M_ii M_jj) of the joint-space inertia in q = [s1 s2 s3 C A]; coupling force "
-        "sum_(j != i) M_ij q''_j. Power balance: actuator power + tool-force power - d(T + U)/dt along the path, "
-        "d/dt by three-point differences of the sampled energy (its residual is the difference error, O(dt^2)).\n\n";
+  md +=
+      "\nShares: sum over time and the three screws of |part| over the sum of |tau - G|; the parts partly "
+      "cancel (inertial against cutting), so the three shares can add up to more than 100 %. Coupling: "
+      "|M_ij| / sqrt(M_ii M_jj) of the joint-space inertia in q = [s1 s2 s3 C A]; coupling force "
+      "sum_(j != i) M_ij q''_j. Power balance: actuator power + tool-force power - d(T + U)/dt along the path, "
+      "d/dt by three-point differences of the sampled energy (its residual is the difference error, O(dt^2)).\n\n";
 
   const CaseNumbers nom = numbers(runs[0].summary);
   md += "## Against the independent model of the note (nominal case unless stated)\n\n";
@@ -136,8 +143,9 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
   cmp("Coriolis share of non-gravity effort", ref.coriolis_share_nominal, runs[0].summary.coriolis_share, 2);
   cmp("Coriolis share, fast case", ref.coriolis_share_fast, runs[1].summary.coriolis_share, 2);
   cmp("normalised coupling max", ref.coupling_max, runs[0].summary.coupling_max_offdiag, 3);
-  md += "\nThe note gives the Coriolis share as a round number (about 3 % and 17 %) without its exact "
-        "definition; pkm's path-summed share and its peak-over-peak share bracket it (table above).\n\n";
+  md +=
+      "\nThe note gives the Coriolis share as a round number (about 3 % and 17 %) without its exact "
+      "definition; pkm's path-summed share and its peak-over-peak share bracket it (table above).\n\n";
   md += "## Figures (like the paper's Fig. 5)\n\n";
   const char* captions[6][2] = {{"surface_path.png", "surface with the tool path (Fig. 5a/b)"},
                                 {"path_plan.png", "plan projection (Fig. 5c)"},
@@ -150,8 +158,9 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
     for (const auto& c : captions) md += fmt::format("- [{}]({}/{}): {}\n", c[0], r.mc.name, c[0], c[1]);
     md += fmt::format("\n![efforts, {0}]({0}/efforts.png)\n\n", r.mc.name);
   }
-  md += "Per-sample data: `<case>/trajectory.csv` (columns in docs/machining.md); per-case numbers: "
-        "`<case>/summary.json`; all numbers of this report: `seed001.json`.\n";
+  md +=
+      "Per-sample data: `<case>/trajectory.csv` (columns in docs/machining.md); per-case numbers: "
+      "`<case>/summary.json`; all numbers of this report: `seed001.json`.\n";
 
   nlohmann::json j;
   j["study"] = "seed001";
@@ -173,10 +182,11 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
   dir.write("seed001.json", j.dump(2) + "\n");
   dir.commit();
   fmt::print("seed001: 3 machining cases, report {}/report.md\n", out_dir);
-  fmt::print("nominal: screw forces {:.1f} .. {:.1f} N (note 116..527), gravity part {:.1f} N (560), cutting part "
-             "{:.1f} N (38), Coriolis share {:.1f} % (3 %), fast {:.1f} % (17 %), coupling {:.3f} (0.41)\n",
-             nom.f_min, nom.f_max, nom.grav_max, nom.cut_max, 100 * runs[0].summary.coriolis_share,
-             100 * runs[1].summary.coriolis_share, runs[0].summary.coupling_max_offdiag);
+  fmt::print(
+      "nominal: screw forces {:.1f} .. {:.1f} N (note 116..527), gravity part {:.1f} N (560), cutting part "
+      "{:.1f} N (38), Coriolis share {:.1f} % (3 %), fast {:.1f} % (17 %), coupling {:.3f} (0.41)\n",
+      nom.f_min, nom.f_max, nom.grav_max, nom.cut_max, 100 * runs[0].summary.coriolis_share,
+      100 * runs[1].summary.coriolis_share, runs[0].summary.coupling_max_offdiag);
 }
 
 const StudyRegistrar reg(Study{"seed001", "3PTT-2R machining benchmark (Fig. 5): nominal, fast and 3axis cases",

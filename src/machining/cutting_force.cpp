@@ -1,7 +1,8 @@
 #include "pkm/machining/cutting_force.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <numbers>
 
 #include "pkm/core/error.hpp"
@@ -11,15 +12,17 @@ namespace pkm::machining {
 void CuttingForceModel::validate() const {
   require(std::isfinite(total) && std::isfinite(tangential) && std::isfinite(spindle_rpm) && std::isfinite(ripple),
           "cutting force: every value must be a finite number");
-  require(total >= 0 && tangential >= 0 && tangential <= total,
-          fmt::format("cutting force: need 0 <= tangential <= total, got tangential {} N, total {} N", tangential,
-                      total));
+  require(
+      total >= 0 && tangential >= 0 && tangential <= total,
+      fmt::format("cutting force: need 0 <= tangential <= total, got tangential {} N, total {} N", tangential, total));
   require(spindle_rpm >= 0, fmt::format("cutting force: spindle speed must be >= 0 rpm, got {}", spindle_rpm));
   require(teeth >= 1, fmt::format("cutting force: teeth must be >= 1, got {}", teeth));
   require(ripple >= 0 && ripple < 1, fmt::format("cutting force: ripple amplitude must be in [0, 1), got {}", ripple));
 }
 
-double CuttingForceModel::normal() const { return std::sqrt(total * total - tangential * tangential); }
+double CuttingForceModel::normal() const {
+  return std::sqrt(total * total - tangential * tangential);
+}
 
 CuttingForce cutting_force(const CuttingForceModel& m, double t, double sigma, const ToolState& ts) {
   CuttingForce f;

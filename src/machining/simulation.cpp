@@ -1,7 +1,8 @@
 #include "pkm/machining/simulation.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <limits>
 
 #include "pkm/core/error.hpp"
@@ -17,8 +18,7 @@ const char* effort_name(int i) {
   return n[i];
 }
 
-void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, ptt::Vec5& x_dot,
-                    ptt::Vec5& x_ddot) {
+void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, ptt::Vec5& x_dot, ptt::Vec5& x_ddot) {
   const double th1 = ts.th(0), th2 = ts.th(1);
   const Mat3 R1 = Eigen::AngleAxisd(th1, Vec3::UnitZ()).toRotationMatrix();
   const Mat3 R2 = R1 * Eigen::AngleAxisd(th2, Vec3::UnitX()).toRotationMatrix();
@@ -30,8 +30,7 @@ void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, 
   const Vec3 al2 = al1 + ts.th_ddot(1) * a + ts.th_dot(1) * w1.cross(a);
   x << ts.p_tip - e1 - e2, th1, th2;
   x_dot << ts.v_tip - w1.cross(e1) - w2.cross(e2), ts.th_dot;
-  x_ddot << ts.a_tip - (al1.cross(e1) + w1.cross(w1.cross(e1))) - (al2.cross(e2) + w2.cross(w2.cross(e2))),
-      ts.th_ddot;
+  x_ddot << ts.a_tip - (al1.cross(e1) + w1.cross(w1.cross(e1))) - (al2.cross(e2) + w2.cross(w2.cross(e2))), ts.th_ddot;
 }
 
 std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
@@ -55,10 +54,11 @@ std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
     platform_state(model, s.tool, s.x, s.x_dot, s.x_ddot);
     const ptt::Kinematics kin = ptt::inverse_kinematics(model, s.x);
     if (kin.status != PoseStatus::ok)
-      throw PoseError(kin.status, fmt::format("machining case '{}' at t = {:.3f} s (tool tip ({:.2f}, {:.2f}, {:.2f}) mm, "
-                                              "platform ({:.2f}, {:.2f}, {:.2f}) mm): {}",
-                                              mc.name, path[k].t, s.tool.p_tip.x(), s.tool.p_tip.y(),
-                                              s.tool.p_tip.z(), s.x(0), s.x(1), s.x(2), kin.message));
+      throw PoseError(kin.status,
+                      fmt::format("machining case '{}' at t = {:.3f} s (tool tip ({:.2f}, {:.2f}, {:.2f}) mm, "
+                                  "platform ({:.2f}, {:.2f}, {:.2f}) mm): {}",
+                                  mc.name, path[k].t, s.tool.p_tip.x(), s.tool.p_tip.y(), s.tool.p_tip.z(), s.x(0),
+                                  s.x(1), s.x(2), kin.message));
     ptt::inverse_dynamics(model, bodies, kin, s.x_dot, s.x_ddot, s.force.total, work, s.tau);
     s.q = kin.x;
     s.q.head<3>() = kin.s;

@@ -1,7 +1,8 @@
 #include "pkm/machining/spiral_path.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <numbers>
 
 #include "pkm/core/error.hpp"
@@ -24,7 +25,9 @@ void SpiralLaw::validate() const {
   require(t_bound / dt < 1e7, fmt::format("spiral: about {:.3g} samples; at most 1e7 (raise dt)", t_bound / dt));
 }
 
-double SpiralLaw::b() const { return pitch / (2.0 * std::numbers::pi); }
+double SpiralLaw::b() const {
+  return pitch / (2.0 * std::numbers::pi);
+}
 
 void ramp(double t, double ramp_time, double& sigma, double& sigma_dot) {
   if (t <= 0) {

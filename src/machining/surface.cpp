@@ -1,7 +1,8 @@
 #include "pkm/machining/surface.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "pkm/core/error.hpp"
 
@@ -34,7 +35,9 @@ SagDerivs sag(const EvenAsphere& s, double r) {
   return d;
 }
 
-double height(const EvenAsphere& s, double x, double y) { return s.z0 - sag(s, std::hypot(x, y)).s; }
+double height(const EvenAsphere& s, double x, double y) {
+  return s.z0 - sag(s, std::hypot(x, y)).s;
+}
 
 Eigen::Vector2d slope(const EvenAsphere& s, double x, double y) {
   const double r = std::hypot(x, y);

@@ -1,7 +1,8 @@
 #include "pkm/machining/tool_state.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <numbers>
 
 #include "pkm/core/error.hpp"
@@ -10,8 +11,8 @@ namespace pkm::machining {
 
 ToolState tool_state(const EvenAsphere& surface, const SpiralLaw& law, const PathPoint& pt, ToolAxes axes) {
   if (pt.r > surface.aperture * (1 + 1e-12))
-    throw InvalidInput(fmt::format("tool path radius {} mm is outside the surface aperture {} mm", pt.r,
-                                   surface.aperture));
+    throw InvalidInput(
+        fmt::format("tool path radius {} mm is outside the surface aperture {} mm", pt.r, surface.aperture));
   const SagDerivs d = sag(surface, pt.r);
   const double c = std::cos(pt.psi), s = std::sin(pt.psi);
   const double r = pt.r, rd = pt.r_dot, rdd = pt.r_ddot;

@@ -1,8 +1,9 @@
 #include "pkm/plot/lines.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "pkm/core/error.hpp"
@@ -36,8 +37,7 @@ struct Range {
 };
 
 void check_array(const std::string& what, const std::vector<double>& v, std::size_t n) {
-  if (v.size() != n)
-    throw InvalidInput(fmt::format("plot: {} has {} values, expected {}", what, v.size(), n));
+  if (v.size() != n) throw InvalidInput(fmt::format("plot: {} has {} values, expected {}", what, v.size(), n));
   for (double a : v)
     if (!std::isfinite(a)) throw InvalidInput(fmt::format("plot: {} holds a non-finite value", what));
 }
@@ -57,11 +57,11 @@ void legend(plstream& pls, const std::vector<Series>& series) {
   if (text.empty()) return;
   std::vector<PLINT> text_colours(text.size(), detail::PngStream::kBlack);
   PLFLT w = 0, h = 0;
-  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_RIGHT |
-             PL_POSITION_INSIDE, 0.01, 0.01, 0.06, 0, detail::PngStream::kBlack, 1, 0, 0,
-             static_cast<PLINT>(text.size()), opt.data(), 0.8, 0.7, 1.6, 0.0, text_colours.data(), text.data(), nullptr,
-             nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr,
-             nullptr);
+  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.01, 0.06, 0, detail::PngStream::kBlack,
+             1, 0, 0, static_cast<PLINT>(text.size()), opt.data(), 0.8, 0.7, 1.6, 0.0, text_colours.data(), text.data(),
+             nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), nullptr, nullptr,
+             nullptr, nullptr);
 }
 
 }  // namespace
@@ -130,8 +130,8 @@ void view3d_figure(const std::filesystem::path& png, const View3D& view, int wid
   pls->wind(-1.0, 1.0, -0.9, 1.1);
   pls->col0(detail::PngStream::kBlack);
   pls->w3d(1.0, 1.0, 0.8, rx.lo, rx.hi, ry.lo, ry.hi, rz.lo, rz.hi, view.altitude_deg, view.azimuth_deg);
-  pls->box3("bnstu", view.x_label.c_str(), 0, 0, "bnstu", view.y_label.c_str(), 0, 0, "bcdmnstuv",
-            view.z_label.c_str(), 0, 0);
+  pls->box3("bnstu", view.x_label.c_str(), 0, 0, "bnstu", view.y_label.c_str(), 0, 0, "bcdmnstuv", view.z_label.c_str(),
+            0, 0);
   for (const auto& l : view.lines) {
     pls->col0(l.highlight ? detail::PngStream::curve_colour(0) : detail::PngStream::kGrey);
     pls->width(l.highlight ? 1.5 : 1.0);

@@ -1,6 +1,7 @@
 #include "stream.hpp"
 
 #include <fmt/format.h>
+
 #include <fstream>
 
 #include "pkm/core/error.hpp"
@@ -9,8 +10,9 @@ namespace pkm::plot::detail {
 
 void check_writable(const std::filesystem::path& png) {
   std::ofstream f(png, std::ios::binary);
-  if (!f) throw InvalidInput(fmt::format("cannot write the figure {}: check the folder exists and is writable",
-                                         png.string()));
+  if (!f)
+    throw InvalidInput(
+        fmt::format("cannot write the figure {}: check the folder exists and is writable", png.string()));
 }
 
 PngStream::PngStream(const std::filesystem::path& png, int width_px, int height_px, int sub_rows) {

@@ -3,6 +3,7 @@
 
 #include "pkm/machining/simulation.hpp"
 #include "support/near.hpp"
+#include "support/reference.hpp"
 
 using namespace pkm;
 using namespace pkm::machining;
@@ -86,4 +87,23 @@ TEST(MachiningSimulation, EffortSplitAddsUp) {
     // Power of the cutting part equals minus the tool-force power.
     EXPECT_NEAR(t.external.dot(s[k].q_dot), -s[k].power_tool, 1e-9 * (1 + std::abs(s[k].power_tool)));
   }
+}
+
+// The magnitudes the note reports for an independent model of the same machine (tests/data).
+TEST(MachiningSimulation, NominalMatchesIndependentModelMagnitudes) {
+  const auto ref = test::load_reference("seed001_machining_note.json");
+  const auto& n = ref["nominal"];
+  const Summary s = summarize(nominal());
+  EXPECT_NEAR(s.effort_min.head<3>().minCoeff(), n["screw_force_min_N"].get<double>(), 0.02 * 116);
+  EXPECT_NEAR(s.effort_max.head<3>().maxCoeff(), n["screw_force_max_N"].get<double>(), 0.02 * 527);
+  EXPECT_NEAR(s.gravity_max_abs.head<3>().maxCoeff(), n["gravity_part_max_N"].get<double>(), 0.02 * 560);
+  EXPECT_NEAR(s.cutting_max_abs.head<3>().maxCoeff(), n["cutting_part_max_N"].get<double>(), 0.03 * 38);
+  EXPECT_NEAR(s.coupling_max_offdiag, n["coupling_max_normalized"].get<double>(), 0.02 * 0.41);
+  const double cor = n["coriolis_share_of_nongravity"].get<double>();
+  EXPECT_LT(s.coriolis_share, cor);
+  EXPECT_GT(s.coriolis_share_peak, cor);
+  const Summary f = summarize(simulate(ptt::Model::defaults(), named_case("fast")));
+  const double cor_fast = ref["fast"]["coriolis_share_of_nongravity"].get<double>();
+  EXPECT_LT(f.coriolis_share, cor_fast);
+  EXPECT_GT(f.coriolis_share_peak, cor_fast);
 }

@@ -139,7 +139,8 @@ TEST(Spiral, RatesConsistentWithSamples) {
   for (std::size_t k : {30u, 80u, 150u, 1000u, 4000u}) {
     const double h = pts[k + 1].t - pts[k].t;
     EXPECT_NEAR(pts[k].psi_dot, (pts[k + 1].psi - pts[k - 1].psi) / (2 * h), 1e-3 * (1 + pts[k].psi_dot));
-    EXPECT_NEAR(pts[k].psi_ddot, (pts[k + 1].psi_dot - pts[k - 1].psi_dot) / (2 * h), 1e-2 * (1 + std::abs(pts[k].psi_ddot)));
+    EXPECT_NEAR(pts[k].psi_ddot, (pts[k + 1].psi_dot - pts[k - 1].psi_dot) / (2 * h),
+                1e-2 * (1 + std::abs(pts[k].psi_ddot)));
   }
 }
 

@@ -12,11 +12,11 @@ namespace pkm::machining {
 
 /// Parameters of the cutting force.
 struct CuttingForceModel {
-  double total = 30.0;        ///< |F| at sigma = 1 without ripple, N
-  double tangential = 12.0;   ///< F_t, N (0 <= F_t <= total)
-  double spindle_rpm = 800.0; ///< spindle speed, rev/min
-  int teeth = 2;              ///< cutting edges per revolution
-  double ripple = 0.0;        ///< relative ripple amplitude a (0 = off, 0 <= a < 1)
+  double total = 30.0;         ///< |F| at sigma = 1 without ripple, N
+  double tangential = 12.0;    ///< F_t, N (0 <= F_t <= total)
+  double spindle_rpm = 800.0;  ///< spindle speed, rev/min
+  int teeth = 2;               ///< cutting edges per revolution
+  double ripple = 0.0;         ///< relative ripple amplitude a (0 = off, 0 <= a < 1)
 
   /// Throws InvalidInput for non-finite values, F_t > F, negative values, teeth < 1 or a outside [0, 1).
   void validate() const;

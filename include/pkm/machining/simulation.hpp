@@ -26,17 +26,17 @@ namespace ptt = pkm::machines::ptt3_2r;
 struct Sample {
   PathPoint path;
   ToolState tool;
-  CuttingForce force;          ///< force of the workpiece on the tool tip, N
-  ptt::Vec5 x, x_dot, x_ddot;  ///< task state [p, th1, th2] and its rates
-  ptt::Vec5 q, q_dot, q_ddot;  ///< actuators [s1 s2 s3 (mm), th1 th2 (rad)] and rates
-  ptt::Effort tau;             ///< efforts [F1 F2 F3 (N), T_C T_A (N*mm)] and their split
-  ptt::Mat5 coupling = ptt::Mat5::Zero();  ///< |M_ij| / sqrt(M_ii M_jj)
+  CuttingForce force;                         ///< force of the workpiece on the tool tip, N
+  ptt::Vec5 x, x_dot, x_ddot;                 ///< task state [p, th1, th2] and its rates
+  ptt::Vec5 q, q_dot, q_ddot;                 ///< actuators [s1 s2 s3 (mm), th1 th2 (rad)] and rates
+  ptt::Effort tau;                            ///< efforts [F1 F2 F3 (N), T_C T_A (N*mm)] and their split
+  ptt::Mat5 coupling = ptt::Mat5::Zero();     ///< |M_ij| / sqrt(M_ii M_jj)
   ptt::Vec5 cross_force = ptt::Vec5::Zero();  ///< sum_{j != i} M_ij q_ddot_j (N; N*mm)
-  double energy = 0;           ///< T + U, N*mm
-  double power_actuators = 0;  ///< tau . q_dot, N*mm/s
-  double power_tool = 0;       ///< F . v_tip, N*mm/s
-  double energy_rate = 0;      ///< d(T + U)/dt by finite differences, N*mm/s
-  double power_residual = 0;   ///< power_actuators + power_tool - energy_rate, N*mm/s
+  double energy = 0;                          ///< T + U, N*mm
+  double power_actuators = 0;                 ///< tau . q_dot, N*mm/s
+  double power_tool = 0;                      ///< F . v_tip, N*mm/s
+  double energy_rate = 0;                     ///< d(T + U)/dt by finite differences, N*mm/s
+  double power_residual = 0;                  ///< power_actuators + power_tool - energy_rate, N*mm/s
 };
 
 /// Runs the case on the machine. `progress` (optional) is called with the finished fraction.
@@ -50,23 +50,23 @@ void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, 
 
 /// Figures of merit of a run (library units unless the name says otherwise).
 struct Summary {
-  double duration = 0;       ///< s
+  double duration = 0;  ///< s
   std::size_t samples = 0;
-  ptt::Vec5 effort_min, effort_max;   ///< [N x3, N*mm x2]
+  ptt::Vec5 effort_min, effort_max;                                                ///< [N x3, N*mm x2]
   ptt::Vec5 gravity_max_abs, inertial_max_abs, coriolis_max_abs, cutting_max_abs;  ///< per axis
   ptt::Vec5 q_min, q_max, q_dot_max_abs;
-  Vec3 p_min, p_max;         ///< platform box, mm
+  Vec3 p_min, p_max;  ///< platform box, mm
   /// Path sums over the screw rows: sum |part| / sum |tau - G| (L1 over time and screws).
   double inertial_share = 0, coriolis_share = 0, cutting_share = 0;
-  double coriolis_share_peak = 0;    ///< max_t |C q_dot|_1 / max_t |tau - G|_1 over the screw rows
+  double coriolis_share_peak = 0;              ///< max_t |C q_dot|_1 / max_t |tau - G|_1 over the screw rows
   ptt::Mat5 coupling_max = ptt::Mat5::Zero();  ///< max over time of each normalised entry
-  double coupling_max_offdiag = 0;   ///< largest off-diagonal entry of coupling_max
+  double coupling_max_offdiag = 0;             ///< largest off-diagonal entry of coupling_max
   int coupling_max_i = 0, coupling_max_j = 0;
-  ptt::Vec5 cross_force_max_abs;     ///< N; N*mm
-  double peak_power = 0;             ///< max_t |tau . q_dot|, N*mm/s
-  double peak_axis_power = 0;        ///< max_t max_i |tau_i q_dot_i|, N*mm/s
+  ptt::Vec5 cross_force_max_abs;                  ///< N; N*mm
+  double peak_power = 0;                          ///< max_t |tau . q_dot|, N*mm/s
+  double peak_axis_power = 0;                     ///< max_t max_i |tau_i q_dot_i|, N*mm/s
   double residual_max_abs = 0, residual_rms = 0;  ///< power balance, N*mm/s
-  double tool_energy = 0;            ///< integral of F . v_tip dt, N*mm (negative: work done by cutting)
+  double tool_energy = 0;                         ///< integral of F . v_tip dt, N*mm (negative: work done by cutting)
 };
 
 Summary summarize(const std::vector<Sample>& samples);

@@ -14,13 +14,13 @@ namespace pkm::machining {
 
 /// Parameters of the spiral and its time law. Lengths mm, time s, rates rad/s.
 struct SpiralLaw {
-  double pitch = 5.0;        ///< radial step-over per turn, mm
-  double feed = 50.0;        ///< v_f, mm/s (3 m/min = 50 mm/s)
-  double c_rate_max = 1.0;   ///< w_max, rad/s
-  double ramp_time = 1.0;    ///< length of the quintic ramp, s
-  double r_end = 100.0;      ///< the path ends when r reaches r_end, mm
-  double dt = 0.01;          ///< sample spacing, s
-  int substeps = 20;         ///< RK4 steps per sample
+  double pitch = 5.0;       ///< radial step-over per turn, mm
+  double feed = 50.0;       ///< v_f, mm/s (3 m/min = 50 mm/s)
+  double c_rate_max = 1.0;  ///< w_max, rad/s
+  double ramp_time = 1.0;   ///< length of the quintic ramp, s
+  double r_end = 100.0;     ///< the path ends when r reaches r_end, mm
+  double dt = 0.01;         ///< sample spacing, s
+  int substeps = 20;        ///< RK4 steps per sample
 
   /// Throws InvalidInput unless every value is finite and positive (substeps >= 1, dt <= ramp_time
   /// is not required) and the path has at most 10^7 samples.
@@ -31,15 +31,15 @@ struct SpiralLaw {
 
 /// One sample of the time law.
 struct PathPoint {
-  double t = 0;         ///< time, s
-  double sigma = 0;     ///< ramp factor, 1
-  double sigma_dot = 0; ///< d sigma / dt, 1/s
-  double psi = 0;       ///< spiral angle, rad
-  double psi_dot = 0;   ///< rad/s
-  double psi_ddot = 0;  ///< rad/s^2
-  double r = 0;         ///< b psi, mm
-  double r_dot = 0;     ///< mm/s
-  double r_ddot = 0;    ///< mm/s^2
+  double t = 0;          ///< time, s
+  double sigma = 0;      ///< ramp factor, 1
+  double sigma_dot = 0;  ///< d sigma / dt, 1/s
+  double psi = 0;        ///< spiral angle, rad
+  double psi_dot = 0;    ///< rad/s
+  double psi_ddot = 0;   ///< rad/s^2
+  double r = 0;          ///< b psi, mm
+  double r_dot = 0;      ///< mm/s
+  double r_ddot = 0;     ///< mm/s^2
 };
 
 /// sigma(t) and d sigma / dt of the quintic ramp 10 s^3 - 15 s^4 + 6 s^5, s = t / t_ramp clamped to [0, 1].

@@ -18,11 +18,11 @@ struct SagDerivs {
 
 /// Constant description of an even asphere (rotationally symmetric about the world z axis).
 struct EvenAsphere {
-  double z0 = 100.0;                ///< height of the vertex, mm
+  double z0 = 100.0;                   ///< height of the vertex, mm
   double radius_of_curvature = 400.0;  ///< 1/c at the vertex, mm (> 0)
-  double conic = -1.5;              ///< conic constant k
-  double a4 = 2e-9;                 ///< fourth-order coefficient A4, mm^-3
-  double aperture = 100.0;          ///< largest radius of the part, mm
+  double conic = -1.5;                 ///< conic constant k
+  double a4 = 2e-9;                    ///< fourth-order coefficient A4, mm^-3
+  double aperture = 100.0;             ///< largest radius of the part, mm
 
   /// The benchmark surface of the note: z0 = 100 mm, 1/c = 400 mm, k = -1.5, A4 = 2 m^-3, r <= 100 mm.
   static EvenAsphere benchmark() { return {}; }

@@ -13,11 +13,11 @@ enum class ToolAxes { five_axis, three_axis };
 
 /// Tool-tip kinematics and head angles at one sample. World frame on the table, z up.
 struct ToolState {
-  Vec3 p_tip = Vec3::Zero();   ///< tool tip, mm (on the surface)
-  Vec3 v_tip = Vec3::Zero();   ///< mm/s
-  Vec3 a_tip = Vec3::Zero();   ///< mm/s^2
-  Vec3 n = Vec3::UnitZ();      ///< upward unit surface normal at the tip
-  Vec3 tangent = Vec3::UnitX();  ///< unit path direction d p_tip / d psi (in the tangent plane)
+  Vec3 p_tip = Vec3::Zero();                          ///< tool tip, mm (on the surface)
+  Vec3 v_tip = Vec3::Zero();                          ///< mm/s
+  Vec3 a_tip = Vec3::Zero();                          ///< mm/s^2
+  Vec3 n = Vec3::UnitZ();                             ///< upward unit surface normal at the tip
+  Vec3 tangent = Vec3::UnitX();                       ///< unit path direction d p_tip / d psi (in the tangent plane)
   Eigen::Vector2d th = Eigen::Vector2d::Zero();       ///< head angles (th1 = C, th2 = A), rad
   Eigen::Vector2d th_dot = Eigen::Vector2d::Zero();   ///< rad/s
   Eigen::Vector2d th_ddot = Eigen::Vector2d::Zero();  ///< rad/s^2

@@ -37,7 +37,7 @@ struct Polyline3 {
 struct View3D {
   std::string title, x_label, y_label, z_label;  ///< labels include units
   std::vector<Polyline3> lines;
-  double altitude_deg = 35, azimuth_deg = 30;    ///< viewing angles (PLplot plw3d)
+  double altitude_deg = 35, azimuth_deg = 30;  ///< viewing angles (PLplot plw3d)
 };
 
 /// Writes a PNG of a 3-D view. Same errors as line_figure.
