@@ -1,0 +1,117 @@
+// Loader of 3PTT-2R machine files (see include/pkm/io/machine_file.hpp for the keys).
+#include <fmt/format.h>
+
+#include "pkm/core/units.hpp"
+#include "pkm/io/machine_file.hpp"
+#include "yaml_reader.hpp"
+
+namespace pkm::io {
+namespace {
+
+Vec3 to_vec(const std::array<double, 3>& a, double scale = 1.0) { return Vec3(a[0], a[1], a[2]) * scale; }
+
+}  // namespace
+
+machines::ptt3_2r::Model load_ptt3_2r(const std::string& path) {
+  namespace ptt = machines::ptt3_2r;
+  detail::YamlReader r(path);
+  const auto& root = r.root();
+  r.only_keys(root, "", {"machine", "geometry", "masses", "head", "gravity", "limits", "drives"});
+  const std::string type = r.text(root, "", "machine");
+  if (!type.empty() && type != ptt::kName)
+    r.problem(root["machine"], fmt::format("machine is '{}', expected '{}'", type, ptt::kName));
+  ptt::Model m;
+
+  // nonnegative number (zero allowed)
+  auto nonneg = [&](const YAML::Node& node, const std::string& where, const std::string& key, const char* unit,
+                    double fallback, bool optional) {
+    const double v = optional ? r.number_or(node, where, key, unit, fallback, false) : r.number(node, where, key, unit, false);
+    if (std::isfinite(v) && v < 0 && node && node[key])
+      r.problem(node[key], fmt::format("'{}.{}' must be >= 0 ({}), got {}", where, key, unit, v));
+    return v;
+  };
+  auto nonneg3 = [&](const YAML::Node& node, const std::string& where, const std::string& key, const char* unit) {
+    const auto v = r.vec3(node, where, key, unit);
+    for (std::size_t i = 0; i < 3; ++i)
+      if (std::isfinite(v[i]) && v[i] < 0)
+        r.problem(node[key], fmt::format("'{}.{}[{}]' must be >= 0 ({}), got {}", where, key, i, unit, v[i]));
+    return v;
+  };
+
+  const YAML::Node g = r.child(root, "", "geometry");
+  r.only_keys(g, "geometry",
+              {"screw_angles", "screw_radius", "saddle_offset", "platform_radius", "link_length", "link_spacing",
+               "link_radius"});
+  const auto ang = r.vec3(g, "geometry", "screw_angles", "deg");
+  for (std::size_t i = 0; i < 3; ++i) m.screw_angle[i] = ang[i] * units::deg;
+  m.screw_radius = r.number(g, "geometry", "screw_radius", "mm");
+  m.saddle_offset = nonneg(g, "geometry", "saddle_offset", "mm", 0, false);
+  m.platform_radius = r.number(g, "geometry", "platform_radius", "mm");
+  m.link_length = r.number(g, "geometry", "link_length", "mm");
+  m.link_spacing = nonneg(g, "geometry", "link_spacing", "mm", 0, false);
+  m.link_radius = r.number(g, "geometry", "link_radius", "mm");
+
+  const YAML::Node ms = r.child(root, "", "masses");
+  r.only_keys(ms, "masses", {"saddle", "link", "platform"});
+  m.saddle_mass = r.number(ms, "masses", "saddle", "kg") * units::kg;
+  m.link_mass = r.number(ms, "masses", "link", "kg") * units::kg;
+  m.platform_mass = r.number(ms, "masses", "platform", "kg") * units::kg;
+
+  const YAML::Node h = r.child(root, "", "head");
+  r.only_keys(h, "head", {"h1_mass", "h1_com", "h1_inertia", "d2", "h2_mass", "h2_com", "h2_inertia", "d_tip"});
+  m.h1_mass = r.number(h, "head", "h1_mass", "kg") * units::kg;
+  m.h1_com = to_vec(r.vec3(h, "head", "h1_com", "mm"));
+  m.h1_inertia = to_vec(nonneg3(h, "head", "h1_inertia", "kg m^2"), units::kg_m2);
+  m.d2 = to_vec(r.vec3(h, "head", "d2", "mm"));
+  m.h2_mass = r.number(h, "head", "h2_mass", "kg") * units::kg;
+  m.h2_com = to_vec(r.vec3(h, "head", "h2_com", "mm"));
+  m.h2_inertia = to_vec(nonneg3(h, "head", "h2_inertia", "kg m^2"), units::kg_m2);
+  m.d_tip = to_vec(r.vec3(h, "head", "d_tip", "mm"));
+
+  m.gravity = Vec3(0, 0, -r.number(root, "", "gravity", "m/s^2") * units::m);
+
+  const YAML::Node l = r.child(root, "", "limits");
+  r.only_keys(l, "limits", {"hooke_limit", "workspace_radius", "stroke_length", "stroke"});
+  m.hooke_limit = r.number(l, "limits", "hooke_limit", "deg") * units::deg;
+  m.workspace_radius = r.number(l, "limits", "workspace_radius", "mm");
+  m.stroke_length = r.number(l, "limits", "stroke_length", "mm");
+  if (l && l.IsMap() && l["stroke"]) {
+    const YAML::Node s = l["stroke"];
+    if (!s.IsSequence() || s.size() != 2) {
+      r.problem(s, "'limits.stroke' must be a list [min, max] in mm");
+    } else {
+      try {
+        m.stroke_min = s[0].as<double>();
+        m.stroke_max = s[1].as<double>();
+        m.has_stroke = true;
+        if (!std::isfinite(m.stroke_min) || !std::isfinite(m.stroke_max) || m.stroke_min >= m.stroke_max)
+          r.problem(s, fmt::format("'limits.stroke' must be [min, max] with min < max (mm), got [{}, {}]", m.stroke_min,
+                                   m.stroke_max));
+      } catch (const YAML::Exception&) {
+        r.problem(s, "'limits.stroke' must be a list of two numbers [min, max] in mm");
+      }
+    }
+  }
+
+  if (root["drives"]) {
+    const YAML::Node d = root["drives"];
+    r.only_keys(d, "drives", {"screw_reflected_mass", "rotor_inertia_C", "rotor_inertia_A"});
+    m.screw_reflected_mass = nonneg(d, "drives", "screw_reflected_mass", "kg", 0, true) * units::kg;
+    m.rotor_inertia_C = nonneg(d, "drives", "rotor_inertia_C", "kg m^2", 0, true) * units::kg_m2;
+    m.rotor_inertia_A = nonneg(d, "drives", "rotor_inertia_A", "kg m^2", 0, true) * units::kg_m2;
+  }
+  r.finish();
+  try {
+    m.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(fmt::format("{}: {}", path, e.what()));
+  }
+  return m;
+}
+
+machines::ptt3_2r::Model resolve_ptt3_2r(const std::string& name_or_path) {
+  if (name_or_path == machines::ptt3_2r::kName) return machines::ptt3_2r::Model::defaults();
+  return load_ptt3_2r(name_or_path);
+}
+
+}  // namespace pkm::io
