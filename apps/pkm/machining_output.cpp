@@ -7,6 +7,7 @@
 
 #include "common.hpp"
 #include "pkm/core/error.hpp"
+#include "pkm/io/machine_file.hpp"
 #include "pkm/plot/lines.hpp"
 
 namespace pkm::cli {
@@ -15,11 +16,7 @@ namespace mc_ = pkm::machining;
 namespace ptt = pkm::machines::ptt3_2r;
 
 ptt::Model resolve_ptt3_2r_machine(const std::string& name_or_path) {
-  if (name_or_path == ptt::kName) return ptt::Model::defaults();
-  throw InvalidInput(
-      fmt::format("--machine: '{}' is not a known machine; the machining benchmark runs on the "
-                  "built-in '3ptt-2r'",
-                  name_or_path));
+  return io::resolve_ptt3_2r(name_or_path);
 }
 
 MachiningRun run_machining(const ptt::Model& model, const std::string& machine_label, const mc_::MachiningCase& mc,
