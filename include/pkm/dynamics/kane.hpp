@@ -85,6 +85,34 @@ VecN<N> generalized_point_force(const Eigen::Matrix<double, 3, N>& J_point, cons
   return J_point.transpose() * f;
 }
 
+/// The three Kane sums of one inverse-dynamics evaluation in a single pass over the bodies
+/// (each body's world inertia formed once): F*(u, u_dot), M y and F_g (each N).
+template <int N>
+struct KaneTerms {
+  VecN<N> inertia_force = VecN<N>::Zero();  ///< F* = M u_dot + velocity-product terms
+  VecN<N> inertia_times = VecN<N>::Zero();  ///< M y
+  VecN<N> gravity = VecN<N>::Zero();        ///< F_g = sum Jv^T m g
+};
+template <int N, std::size_t B>
+KaneTerms<N> kane_terms(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion,
+                        const VecN<N>& u, const VecN<N>& u_dot, const VecN<N>& y, const Vec3& g) {
+  KaneTerms<N> k;
+  for (std::size_t b = 0; b < B; ++b) {
+    const auto& mo = motion[b];
+    const double m = bodies[b].mass;
+    const Vec3 f = m * (mo.Jv * u_dot + mo.a_bias);
+    k.inertia_force.noalias() += mo.Jv.transpose() * f;
+    k.inertia_times.noalias() += mo.Jv.transpose() * (m * (mo.Jv * y));
+    k.gravity.noalias() += mo.Jv.transpose() * (m * g);
+    if (bodies[b].inertia.isZero(0.0)) continue;  // point mass
+    const Mat3 Iw = mo.R * bodies[b].inertia * mo.R.transpose();
+    const Vec3 w = mo.Jw * u;
+    k.inertia_force.noalias() += mo.Jw.transpose() * (Iw * (mo.Jw * u_dot + mo.alpha_bias) + w.cross(Iw * w));
+    k.inertia_times.noalias() += mo.Jw.transpose() * (Iw * (mo.Jw * y));
+  }
+  return k;
+}
+
 /// Kinetic energy T = sum 1/2 m |v|^2 + 1/2 w . I w (N*mm = mJ).
 template <int N, std::size_t B>
 double kinetic_energy(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion, const VecN<N>& u) {

@@ -53,14 +53,17 @@ const char* body_name(std::size_t b) {
   return b < kBodies ? names[b] : "unknown";
 }
 
-void body_motions(const Model& m, const Kinematics& kin, const Vec5& x_dot, Motions& out) {
+namespace {
+
+// body_motions with J_dot already computed.
+void body_motions_jd(const Model& m, const Kinematics& kin, const Vec5& x_dot, const Mat3& Jd, Motions& out) {
   const Vec3 ez = Vec3::UnitZ();
   const Vec3 pd = x_dot.head<3>();
   const double w1 = x_dot(3), w2 = x_dot(4);
-  const Mat3 Jd = jacobian_dot(kin, pd);
   for (int i = 0; i < 3; ++i) {
     const auto si = static_cast<std::size_t>(i);
-    const Vec3 u = m.u(i), t = m.t(i);
+    const Vec3& u = kin.u[si];
+    const Vec3& t = kin.t[si];
     const double sdd_bias = Jd.row(i).dot(pd);
     // saddle: point mass on the screw axis, v = s_dot e_z
     auto& sd = out[si];
@@ -128,21 +131,29 @@ void body_motions(const Model& m, const Kinematics& kin, const Vec5& x_dot, Moti
   h2.a_bias = w1v.cross(w1v.cross(r1)) + h2.alpha_bias.cross(rc2) + w.cross(w.cross(rc2));
 }
 
+}  // namespace
+
+void body_motions(const Model& m, const Kinematics& kin, const Vec5& x_dot, Motions& out) {
+  body_motions_jd(m, kin, x_dot, jacobian_dot(kin, x_dot.head<3>()), out);
+}
+
 void inverse_dynamics(const Model& m, const Bodies& bodies_, const Kinematics& kin, const Vec5& x_dot,
                       const Vec5& x_ddot, const Vec3& F_tip, Motions& work, Effort& out) {
-  body_motions(m, kin, x_dot, work);
-  const ActuatorMap map(kin.J);
   const Vec3 pd = x_dot.head<3>();
-  const Vec3 Jd_pd = jacobian_dot(kin, pd) * pd;
+  const Mat3 Jd = jacobian_dot(kin, pd);
+  body_motions_jd(m, kin, x_dot, Jd, work);
+  const ActuatorMap map(kin.J);
+  const Vec3 Jd_pd = Jd * pd;
   // q_ddot and the task acceleration y = J_a^{-1} q_ddot (the part of x_ddot that M(q) sees)
   Vec5 qdd;
   qdd.head<3>() = kin.J * x_ddot.head<3>() + Jd_pd;
   qdd.tail<2>() = x_ddot.tail<2>();
   Vec5 y = x_ddot;
   y.head<3>() += map.Jinv * Jd_pd;
-  const Vec5 F_star = dynamics::generalized_inertia_force(bodies_, work, x_dot, x_ddot);
-  const Vec5 My = dynamics::generalized_inertia_times(bodies_, work, y);
-  const Vec5 F_g = dynamics::generalized_gravity_force(bodies_, work, m.gravity);
+  const auto terms = dynamics::kane_terms(bodies_, work, x_dot, x_ddot, y, m.gravity);
+  const Vec5& F_star = terms.inertia_force;
+  const Vec5& My = terms.inertia_times;
+  const Vec5& F_g = terms.gravity;
   const Vec5 F_ext = kin.J_tip.transpose() * F_tip;
   // J_a^T tau = F* - F_g - J_tip^T F (Kane: active + gravity - inertia = 0)
   out.inertial = map.to_actuator(My) + drive_inertia(m).cwiseProduct(qdd);

@@ -57,6 +57,8 @@ Kinematics inverse_kinematics(const Model& m, const Vec5& x) {
   for (int i = 0; i < 3; ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
     const Vec3 u = m.u(i), t = m.t(i);
+    k.u[si] = u;
+    k.t[si] = t;
     const double rx = k.p.x() - Re * u.x(), ry = k.p.y() - Re * u.y();
     const double r2 = rx * rx + ry * ry;
     if (r2 >= L * L) {
@@ -170,16 +172,18 @@ Vec5 actuator_accelerations(const Kinematics& kin, const Vec5& x_dot, const Vec5
 }
 
 Mat3 link_rotation(const Model& m, const Kinematics& kin, int leg) {
-  const auto& hk = kin.hooke[static_cast<std::size_t>(leg)];
-  Mat3 Q;
-  Q.col(0) = m.u(leg);
-  Q.col(1) = m.t(leg);
-  Q.col(2) = Vec3::UnitZ();
-  const double ca = std::cos(hk.alpha), sa = std::sin(hk.alpha), cb = std::cos(hk.beta), sb = std::sin(hk.beta);
-  Mat3 Ry, Rx;
-  Ry << ca, 0, sa, 0, 1, 0, -sa, 0, ca;
-  Rx << 1, 0, 0, 0, cb, -sb, 0, sb, cb;
-  return Q * Ry * Rx;
+  // R = Q Ry(alpha) Rx(beta) without trigonometry: with n = (nu, nt, nz) in Q = [u t e_z],
+  // cos(beta) = sqrt(nu^2 + nz^2), sin(beta) = -nt, cos(alpha) = nz / cos(beta), sin(alpha) = nu / cos(beta).
+  const Vec3 ez = Vec3::UnitZ();
+  const Vec3& u = kin.u[static_cast<std::size_t>(leg)];
+  const Vec3& n = kin.n[static_cast<std::size_t>(leg)];
+  const double nu = n.dot(u), nz = n.z();
+  const double cb = std::sqrt(nu * nu + nz * nz);
+  Mat3 R;
+  R.col(0) = (nz / cb) * u - (nu / cb) * ez;  // Ry(alpha) e_x (Rx leaves e_x alone)
+  R.col(2) = n;
+  R.col(1) = n.cross(R.col(0));
+  return R;
 }
 
 Vec3 link_angular_velocity(const Model& m, const Kinematics& kin, int leg, const Vec3& p_dot) {

@@ -17,15 +17,17 @@ struct LinkAngular {
 /// Angular velocity Jacobian and bias of leg i's links, for platform velocity p_dot.
 /// `sdd_bias` = (J_dot p_dot)_i, the saddle acceleration at p_ddot = 0.
 inline LinkAngular link_angular(const Model& m, const Kinematics& kin, int i, const Vec3& p_dot, double sdd_bias) {
-  const Vec3 u = m.u(i), t = m.t(i), ez = Vec3::UnitZ();
+  const Vec3 ez = Vec3::UnitZ();
+  const Vec3& u = kin.u[static_cast<std::size_t>(i)];
+  const Vec3& t = kin.t[static_cast<std::size_t>(i)];
   const double L = m.link_length;
   const Vec3& n = kin.n[static_cast<std::size_t>(i)];
   const Eigen::RowVector3d Ji = kin.J.row(i);
   const double nu = n.dot(u), nt = n.dot(t), nz = n.z();
   const double c2 = nu * nu + nz * nz;  // cos^2(beta)
   const double cb = std::sqrt(c2);
-  const double alpha = std::atan2(nu, nz);
-  const Vec3 a2 = std::cos(alpha) * u - std::sin(alpha) * ez;
+  // cos(alpha) = nz / cos(beta), sin(alpha) = nu / cos(beta)
+  const Vec3 a2 = (nz / cb) * u - (nu / cb) * ez;
   // d = B - A: d_dot = D p_dot with D = -I + e_z J_i; n_dot = d_dot / L.
   Mat3 D = -Mat3::Identity();
   D.row(2) += Ji;

@@ -37,6 +37,8 @@ struct Kinematics {
   Vec5 x = Vec5::Zero();        ///< task position [x y z th1 th2]
   Vec3 p = Vec3::Zero();        ///< platform centre, mm
   Vec3 s = Vec3::Zero();        ///< saddle heights s_i, mm (eq. 3, lower branch)
+  std::array<Vec3, 3> u;        ///< outward unit vectors u_i of the screws (copied from the model)
+  std::array<Vec3, 3> t;        ///< tangents t_i = e_z x u_i
   std::array<Vec3, 3> B;        ///< saddle joint centres (R_s - e_s) u_i + s_i e_z (leg centre line)
   std::array<Vec3, 3> A;        ///< platform joint centres p + r_p u_i (leg centre line)
   std::array<Vec3, 3> d;        ///< link vectors B_i - A_i, |d_i| = L

@@ -1,0 +1,117 @@
+// Inverse dynamics of the 3PTT-2R per trajectory point: pkm's fixed-size Kane path (one and
+// two threads) against a straightforward baseline in the same run (dynamic-size Eigen: form
+// every body's Jacobians as MatrixXd, assemble M and the bias force, solve J_a^T tau = Q by LU).
+// Goal (issue 3): >= 1 million points per second on two cores.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "pkm/machines/ptt3_2r/dynamics.hpp"
+
+namespace {
+
+namespace ptt = pkm::machines::ptt3_2r;
+using ptt::Vec5;
+
+struct Point {
+  Vec5 x, xd, xdd;
+  pkm::Vec3 F;
+};
+
+// A spiral with varying height and head angles over the workspace disc.
+const std::vector<Point>& points() {
+  static const std::vector<Point> pts = [] {
+    std::vector<Point> p(100000);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double t = 1e-3 * static_cast<double>(i), r = 20 + 2.2 * t, w = 1.1;
+      auto& q = p[i];
+      q.x << r * std::cos(w * t), r * std::sin(w * t), 500 + 30 * std::sin(0.5 * t), w * t, 0.4 * std::sin(0.3 * t);
+      q.xd << 2.2 * std::cos(w * t) - r * w * std::sin(w * t), 2.2 * std::sin(w * t) + r * w * std::cos(w * t),
+          15 * std::cos(0.5 * t), w, 0.12 * std::cos(0.3 * t);
+      q.xdd << -2 * 2.2 * w * std::sin(w * t) - r * w * w * std::cos(w * t),
+          2 * 2.2 * w * std::cos(w * t) - r * w * w * std::sin(w * t), -7.5 * std::sin(0.5 * t), 0,
+          -0.036 * std::sin(0.3 * t);
+      q.F << 12 * std::cos(w * t), 12 * std::sin(w * t), 27.5;
+    }
+    return p;
+  }();
+  return pts;
+}
+
+// Baseline: the same physics written the plain way, with dynamic-size matrices.
+Eigen::VectorXd baseline_point(const ptt::Model& m, const ptt::Bodies& bodies, const Point& pt) {
+  const ptt::Kinematics k = ptt::inverse_kinematics(m, pt.x);
+  ptt::Motions mo;
+  ptt::body_motions(m, k, pt.xd, mo);
+  const Eigen::VectorXd u = pt.xd, ud = pt.xdd;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(5, 5);
+  Eigen::VectorXd bias = Eigen::VectorXd::Zero(5), grav = Eigen::VectorXd::Zero(5);
+  for (std::size_t b = 0; b < ptt::kBodies; ++b) {
+    const Eigen::MatrixXd Jv = mo[b].Jv, Jw = mo[b].Jw;
+    const Eigen::MatrixXd Iw = mo[b].R * bodies[b].inertia * mo[b].R.transpose();
+    M += bodies[b].mass * Jv.transpose() * Jv + Jw.transpose() * Iw * Jw;
+    const Eigen::Vector3d w = Jw * u;
+    bias += Jv.transpose() * (bodies[b].mass * mo[b].a_bias) +
+            Jw.transpose() * (Iw * mo[b].alpha_bias + w.cross(Eigen::Vector3d(Iw * w)));
+    grav += Jv.transpose() * (bodies[b].mass * m.gravity);
+  }
+  const Eigen::MatrixXd Jtip = k.J_tip;
+  const Eigen::VectorXd Q = M * ud + bias - grav - Jtip.transpose() * pt.F;
+  Eigen::MatrixXd Ja = Eigen::MatrixXd::Identity(5, 5);
+  Ja.topLeftCorner(3, 3) = k.J;
+  return Ja.transpose().partialPivLu().solve(Q);
+}
+
+void BM_baseline_dynamic_eigen(benchmark::State& state) {
+  const ptt::Model m = ptt::Model::defaults();
+  const ptt::Bodies bodies = ptt::bodies(m);
+  const auto& pts = points();
+  for (auto _ : state) {
+    double acc = 0;
+    for (const auto& p : pts) acc += baseline_point(m, bodies, p)(0);
+    benchmark::DoNotOptimize(acc);
+  }
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(pts.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(pts.size()),
+                                                      benchmark::Counter::kIsIterationInvariantRate |
+                                                          benchmark::Counter::kInvert);
+}
+
+void BM_pkm_fixed_size(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const ptt::Model m = ptt::Model::defaults();
+  const ptt::Bodies bodies = ptt::bodies(m);
+  const auto& pts = points();
+  const long n = static_cast<long>(pts.size());
+  std::vector<double> out(pts.size());
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      ptt::Motions work;
+      ptt::Effort e;
+#pragma omp for schedule(static)
+      for (long i = 0; i < n; ++i) {
+        const auto& p = pts[static_cast<std::size_t>(i)];
+        const ptt::Kinematics k = ptt::inverse_kinematics(m, p.x);
+        ptt::inverse_dynamics(m, bodies, k, p.xd, p.xdd, p.F, work, e);
+        out[static_cast<std::size_t>(i)] = e.total(0);
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(pts.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(pts.size()),
+                                                      benchmark::Counter::kIsIterationInvariantRate |
+                                                          benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(BM_baseline_dynamic_eigen)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_pkm_fixed_size)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
