@@ -71,7 +71,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   set_viridis();
   pladv(0);
   plschr(0, 0.9);
-  const double left = 0.06, right = 0.86, gap = 0.05;
+  const double left = 0.075, right = 0.86, gap = 0.05;
   const double pw = (right - left - gap * (n - 1)) / n;
   for (int ip = 0; ip < n; ++ip) {
     const auto& p = panels[static_cast<std::size_t>(ip)];
@@ -81,7 +81,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     const double x0 = p.x.front() - 0.5 * dx, x1 = p.x.back() + 0.5 * dx;
     const double y0 = p.y.front() - 0.5 * dy, y1 = p.y.back() + 0.5 * dy;
     const double vx = left + ip * (pw + gap);
-    plvpor(vx, vx + pw, 0.14, 0.88);
+    plvpor(vx, vx + pw, 0.17, 0.88);
     plwind(x0, x1, y0, y1);
     // image of the valid cells (invalid ones drawn at the bottom of the scale, then covered)
     std::vector<PLFLT> data(nx * ny);
@@ -117,7 +117,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     pllab(style.x_label.c_str(), ip == 0 ? style.y_label.c_str() : "", p.title.c_str());
   }
   // colour bar beside the last panel
-  plvpor(right + 0.025, right + 0.045, 0.14, 0.88);
+  plvpor(right + 0.025, right + 0.045, 0.17, 0.88);
   plwind(0, 1, lo, hi);
   const int steps = 128;
   for (int k = 0; k < steps; ++k) {
@@ -133,7 +133,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
   plschr(0, 0.75);
-  plptex(0.02, 0.03, 1, 0, 0, "light grey: pose unreachable;  black: singular");
+  plptex(0.99, 0.02, 1, 0, 1.0, "light grey: pose unreachable;  black: singular");
 }
 
 }  // namespace pkm::plot

@@ -51,3 +51,22 @@ TEST(Seed000, Eq23TimesWrenchIsTable3Case3) {
   const Vec6 W = test::matrix_from_json<Vec6>(ref["cases"][2]["wrench"]);
   EXPECT_TRUE(test::near_rel(Vec6(C * W), test::matrix_from_json<Vec6>(ref["cases"][2]["theory"]), 2e-3));
 }
+
+// The numbers compiled into the library (used by `pkm reproduce seed000`) are the ones in
+// tests/data.
+#include "pkm/machines/upr_pru/seed000.hpp"
+TEST(Seed000, LibraryCopyOfTheTablesEqualsTestData) {
+  const auto ref = test::load_reference("seed000_2upr_pru.json");
+  const auto cases = up::seed000::cases();
+  for (int i = 0; i < 3; ++i) {
+    const auto& c = ref["cases"][i];
+    EXPECT_EQ(cases[i].pose.beta, c["beta"].get<double>());
+    EXPECT_EQ(cases[i].pose.gamma, c["gamma"].get<double>());
+    EXPECT_EQ(cases[i].pose.z, c["z_o"].get<double>());
+    EXPECT_TRUE(test::near_rel(cases[i].wrench, test::matrix_from_json<Vec6>(c["wrench"]), 0));
+    EXPECT_TRUE(test::near_rel(cases[i].theory, test::matrix_from_json<Vec6>(c["theory"]), 0));
+    EXPECT_TRUE(test::near_rel(cases[i].ansys, test::matrix_from_json<Vec6>(c["simulation"]), 0));
+  }
+  EXPECT_TRUE(test::near_rel(up::seed000::eq23_compliance(), test::matrix_from_json<Mat6>(ref["case3_compliance_theory_eq23"]), 0));
+  EXPECT_TRUE(test::near_rel(up::seed000::eq24_compliance(), test::matrix_from_json<Mat6>(ref["case3_compliance_simulation_eq24"]), 0));
+}

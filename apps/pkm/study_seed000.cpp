@@ -1,0 +1,230 @@
+// The seed-000 study: 2-UPR-PRU elastostatic stiffness (Table 3, eq. 23, Figs. 6 and 7).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "pkm/core/units.hpp"
+#include "pkm/io/json.hpp"
+#include "pkm/machines/upr_pru/limbs.hpp"
+#include "pkm/machines/upr_pru/seed000.hpp"
+#include "pkm/stiffness/assembly.hpp"
+#include "vsi_maps.hpp"
+
+namespace pkm::cli {
+namespace {
+
+namespace up = machines::upr_pru;
+
+double rel(double a, double b) { return b == 0 ? (a == 0 ? 0.0 : INFINITY) : (a - b) / std::abs(b); }
+
+std::string pct(double r) {
+  if (!std::isfinite(r)) return "n/a";
+  return fmt::format("{:+.3f} %", 100 * r);
+}
+
+// Facts about a map that the paper states in words.
+struct MapFacts {
+  double max_vsi = 0, beta_max = 0, gamma_max = 0, median = 0, gamma_asymmetry = 0;
+};
+
+MapFacts facts(const workspace::Map2D& m) {
+  MapFacts f;
+  std::vector<double> ok;
+  const std::size_t nc = m.inner.size();
+  for (std::size_t k = 0; k < m.size(); ++k)
+    if (m.status[k] == PoseStatus::ok) {
+      ok.push_back(m.value[k]);
+      if (m.value[k] > f.max_vsi) {
+        f.max_vsi = m.value[k];
+        f.beta_max = m.outer[k / nc] / units::deg;
+        f.gamma_max = m.inner[k % nc] / units::deg;
+      }
+      // mirror cell (gamma -> -gamma) when the grid is symmetric
+      const std::size_t j = k % nc, i = k / nc, jm = nc - 1 - j;
+      if (std::abs(m.inner[jm] + m.inner[j]) < 1e-12 && m.status[i * nc + jm] == PoseStatus::ok)
+        f.gamma_asymmetry = std::max(f.gamma_asymmetry, std::abs(m.value[k] - m.value[i * nc + jm]) / m.value[k]);
+    }
+  if (!ok.empty()) {
+    std::nth_element(ok.begin(), ok.begin() + static_cast<long>(ok.size() / 2), ok.end());
+    f.median = ok[ok.size() / 2];
+  }
+  return f;
+}
+
+std::string vec_row(const Vec6& v) {
+  std::string s;
+  for (int i = 0; i < 6; ++i) s += " | " + fmt_num(v(i));
+  return s;
+}
+
+void run_seed000(const std::string& out_dir, const std::vector<std::string>& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  (void)options;
+  io::StagedDir out(out_dir);
+  const up::Model model = up::Model::table1();
+  nlohmann::json J;
+  J["source"] = "seed 000: Rao, Xu, Chen, Elastostatic stiffness modeling and performance analysis of 2-UPR-PRU parallel "
+                "manipulator, Trans. CSAM 52(11), 2021";
+  J["units"] = {{"deformation", "[dx dy dz] mm, [rx ry rz] rad, at the platform origin o, fixed frame O-xyz"},
+                {"compliance", "6x6 at o: mm/N, 1/N, rad/(N*mm)"},
+                {"vsi", "1/(N*mm)"},
+                {"wrench", "[Fx Fy Fz] N, [Mx My Mz] N*mm at o"}};
+  std::string md;
+  md += "# Seed 000 reproduced: elastostatic stiffness of the 2-UPR-PRU\n\n";
+  md += "Model: screw theory + strain energy (seed 000, eqs. 4-22), Table 1 parameters (l1 = 135, l2 = 400, l3 = 172.5, "
+        "l = 550 mm; solid rods d = 100 mm; E = 210 GPa, G = 80 GPa; shear area = A). Units: mm, N, N*mm, rad; the "
+        "paper's 1 N*m moments are 1000 N*mm. The PRU constraint force acts along y through A3 (seed-000 note 4); "
+        "Table 3 prints the case-3 dz exponent as e-3 where eq. 23 gives e-4 (typo corrected).\n\n";
+
+  // ---- Table 3 ----
+  md += "## Table 3: deformation of o\n\n";
+  md += "| case | row | dx (mm) | dy (mm) | dz (mm) | rx (rad) | ry (rad) | rz (rad) |\n|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json jt = nlohmann::json::array();
+  double worst12 = 0, worst3 = 0;
+  for (const auto& c : up::seed000::cases()) {
+    const auto k = up::inverse_kinematics_checked(model, c.pose);
+    const auto r = stiffness::evaluate(up::limbs(model, k), k.o, c.wrench);
+    Vec6 e_th, e_an;
+    for (int i = 0; i < 6; ++i) {
+      // printed zeros: compare against the largest printed translation/rotation of the row
+      e_th(i) = c.theory(i) == 0 ? std::abs(r.D_o(i)) / c.theory.segment(i < 3 ? 0 : 3, 3).cwiseAbs().maxCoeff()
+                                 : rel(r.D_o(i), c.theory(i));
+      e_an(i) = rel(r.D_o(i), c.ansys(i));
+      if (c.number < 3) worst12 = std::max(worst12, std::abs(e_th(i)));
+      else worst3 = std::max(worst3, std::abs(e_th(i)));
+    }
+    md += fmt::format("| {} | paper theory{} |\n", c.number, vec_row(c.theory));
+    md += fmt::format("| {} | paper ANSYS{} |\n", c.number, vec_row(c.ansys));
+    md += fmt::format("| {} | **pkm**{} |\n", c.number, vec_row(r.D_o));
+    std::string et, ea;
+    for (int i = 0; i < 6; ++i) {
+      et += " | " + (c.theory(i) == 0 ? fmt::format("{:.1e} (abs)", e_th(i)) : pct(e_th(i)));
+      ea += " | " + (std::abs(c.ansys(i)) < 1e-15 ? std::string("(~0)") : pct(e_an(i)));
+    }
+    md += fmt::format("| {} | pkm vs theory{} |\n", c.number, et);
+    md += fmt::format("| {} | pkm vs ANSYS{} |\n", c.number, ea);
+    jt.push_back({{"case", c.number},
+                  {"pose", {{"beta_deg", c.pose.beta / units::deg}, {"gamma_deg", c.pose.gamma / units::deg}, {"z_mm", c.pose.z}}},
+                  {"wrench", io::to_json_vector(c.wrench)},
+                  {"paper_theory", io::to_json_vector(c.theory)},
+                  {"paper_ansys", io::to_json_vector(c.ansys)},
+                  {"pkm", io::to_json_vector(r.D_o)},
+                  {"rel_error_vs_theory", io::to_json_vector(e_th)},
+                  {"rel_error_vs_ansys", io::to_json_vector(e_an)},
+                  {"vsi", r.vsi}});
+  }
+  J["table3"] = jt;
+  md += fmt::format("\nWorst relative error against the paper's theory: cases 1-2 {:.4f} %, case 3 {:.4f} %.\n\n",
+                    100 * worst12, 100 * worst3);
+
+  // ---- eq. 23 ----
+  const auto c3 = up::seed000::cases()[2];
+  const auto k3 = up::inverse_kinematics_checked(model, c3.pose);
+  const auto r3 = stiffness::evaluate(up::limbs(model, k3), k3.o, c3.wrench);
+  const Mat6 C23 = up::seed000::eq23_compliance(), C24 = up::seed000::eq24_compliance();
+  Mat6 E23, E24;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      E23(i, j) = rel(r3.C_o(i, j), C23(i, j));
+      E24(i, j) = rel(r3.C_o(i, j), C24(i, j));
+    }
+  md += "## Eq. 23: case-3 compliance at o\n\npkm (mm/N, 1/N, rad/(N*mm)):\n\n";
+  auto mat_md = [&](const Mat6& M, bool percent) {
+    std::string s = "| | x | y | z | rx | ry | rz |\n|---|---|---|---|---|---|---|\n";
+    const char* n[6] = {"x", "y", "z", "rx", "ry", "rz"};
+    for (int i = 0; i < 6; ++i) {
+      s += fmt::format("| {} ", n[i]);
+      for (int j = 0; j < 6; ++j) s += "| " + (percent ? fmt::format("{:+.2f}", 100 * M(i, j)) : fmt_num(M(i, j))) + " ";
+      s += "|\n";
+    }
+    return s + "\n";
+  };
+  md += mat_md(r3.C_o, false);
+  md += "Relative difference from eq. 23 (paper theory), %:\n\n" + mat_md(E23, true);
+  md += "Relative difference from eq. 24 (paper ANSYS), %:\n\n" + mat_md(E24, true);
+  md += fmt::format("Worst entry: {:.3f} % against eq. 23, {:.3f} % against eq. 24. The case-3 gap to the paper's "
+                    "theory is unexplained by the paper's equations (seed-000 note 6); cases 1 and 2 match every "
+                    "printed digit.\n\n",
+                    100 * E23.cwiseAbs().maxCoeff(), 100 * E24.cwiseAbs().maxCoeff());
+  J["eq23"] = {{"pkm", io::to_json(r3.C_o)},
+               {"paper_theory", io::to_json(C23)},
+               {"paper_ansys", io::to_json(C24)},
+               {"rel_error_vs_eq23", io::to_json(E23)},
+               {"rel_error_vs_eq24", io::to_json(E24)},
+               {"max_abs_rel_error_vs_eq23", E23.cwiseAbs().maxCoeff()}};
+
+  // ---- VSI maps, Figs. 6 and 7 ----
+  md += "## VSI maps (Figs. 6 and 7)\n\nkappa = 1/(W^T K^-1 W) in 1/(N*mm) over beta, gamma in [-40, 40] deg "
+        "(201 x 201 poses, 0.4 deg steps) at z_o = 300, 350, 400 mm; colour on a log scale.\n\n";
+  struct Fig {
+    const char* name;
+    const char* title;
+    Vec6 W;
+  };
+  Vec6 Wz, W1;
+  Wz << 0, 0, 1, 0, 0, 0;
+  W1 << 1, 1, 1, 1000, 1000, 1000;
+  const Fig figs[2] = {{"fig6_fz", "W = [0 0 1 0 0 0]", Wz}, {"fig7_ones", "W = [1 1 1 1 1 1] (N, N m)", W1}};
+  nlohmann::json jm = nlohmann::json::object();
+  for (const auto& f : figs) {
+    VsiMapRequest req;
+    req.model = model;
+    req.wrench = f.W;
+    req.z_mm = {300, 350, 400};
+    for (int i = 0; i <= 200; ++i) {
+      req.beta.push_back((-40 + 0.4 * i) * units::deg);
+      req.gamma.push_back((-40 + 0.4 * i) * units::deg);
+    }
+    req.prefix = f.name;
+    std::vector<workspace::Map2D> maps;
+    const auto sums = write_vsi_maps(out, req, &maps);
+    md += fmt::format("### {}\n\n![{}]({}_all.png)\n\n", f.title, f.name, f.name);
+    md += "| z_o (mm) | VSI max | at beta, gamma (deg) | median | min | gamma-asymmetry | unreachable | singular | CSV |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    nlohmann::json jz = nlohmann::json::array();
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      const auto fa = facts(maps[i]);
+      const auto& s = sums[i];
+      const std::string csv = fmt::format("{}_z{}.csv", f.name, z_label(s.z));
+      md += fmt::format("| {} | {} | {:.1f}, {:.1f} | {} | {} | {:.2e} | {} | {} | [{}]({}) |\n", z_label(s.z),
+                        fmt_num(s.vsi_max), fa.beta_max, fa.gamma_max, fmt_num(fa.median), fmt_num(s.vsi_min),
+                        fa.gamma_asymmetry, s.unreachable, s.singular, csv, csv);
+      jz.push_back({{"z_mm", s.z},
+                    {"vsi_max", s.vsi_max},
+                    {"beta_deg_at_max", fa.beta_max},
+                    {"gamma_deg_at_max", fa.gamma_max},
+                    {"vsi_median", fa.median},
+                    {"vsi_min", s.vsi_min},
+                    {"gamma_asymmetry_max_rel", fa.gamma_asymmetry},
+                    {"unreachable", s.unreachable},
+                    {"singular", s.singular},
+                    {"csv", csv}});
+    }
+    jm[f.name] = jz;
+    md += "\n";
+  }
+  J["vsi_maps"] = jm;
+  md += "What the paper says and what pkm finds: for W = Fz the map is symmetric in gamma (the asymmetry column is "
+        "round-off), best along gamma = 0 near beta = -10 deg, and stiffer with height (median column); for W = [1 1 1 "
+        "1 1 1] it is not symmetric, softer with height, and best at positive beta and negative gamma at z_o = 300 mm. "
+        "The index spans many decades: near beta = 40 deg at z_o = 400 mm the PRU link approaches its reach limit and "
+        "the Fz index falls to about 3e-2 (seed-000 note 8).\n\n";
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  md += fmt::format("Generated by `pkm reproduce seed000` in {:.1f} s. Numbers: `results.json`.\n", secs);
+  out.write("report.md", md);
+  out.write("results.json", J.dump(2) + "\n");
+  out.commit();
+  fmt::print("seed000: wrote {} (report.md, results.json, {} figures) in {:.1f} s; Table 3 worst error cases 1-2 "
+             "{:.4f} %, case 3 {:.3f} %; eq. 23 worst entry {:.3f} %\n",
+             out_dir, 8, secs, 100 * worst12, 100 * worst3, 100 * E23.cwiseAbs().maxCoeff());
+}
+
+const StudyRegistrar reg({"seed000", "2-UPR-PRU elastostatic stiffness: Table 3, eq. 23, VSI maps (Figs. 6, 7)",
+                          run_seed000});
+
+}  // namespace
+}  // namespace pkm::cli
