@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "pkm/core/error.hpp"
+#include "pkm/io/machine_file.hpp"
+
+using namespace pkm;
+
+namespace {
+std::string write_tmp(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("pkm_test_" + name + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+std::string error_of(const std::string& path) {
+  try {
+    io::load_upr_pru(path);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+const char* good =
+    "machine: 2upr-pru\n"
+    "geometry: {l1: 135, l2: 400, l3: 172.5, l: 550}\n"
+    "limbs:\n"
+    "  upr: {d: 100, E: 210000, G: 80000}\n"
+    "  pru: {d: 100, E: 210000, G: 80000}\n";
+}  // namespace
+
+TEST(MachineFileUprPru, ShippedFileEqualsBuiltIn) {
+  const auto m = io::load_upr_pru(std::string(PKM_SOURCE_DIR) + "/machines/2upr-pru.yaml");
+  const auto t = machines::upr_pru::Model::table1();
+  EXPECT_EQ(m.l1, t.l1);
+  EXPECT_EQ(m.l2, t.l2);
+  EXPECT_EQ(m.l3, t.l3);
+  EXPECT_EQ(m.l, t.l);
+  EXPECT_EQ(m.upr_section.A, t.upr_section.A);
+  EXPECT_EQ(m.pru_section.J, t.pru_section.J);
+  EXPECT_EQ(m.upr_material.E, t.upr_material.E);
+  EXPECT_EQ(m.pru_material.G, t.pru_material.G);
+  EXPECT_EQ(io::machine_type(std::string(PKM_SOURCE_DIR) + "/machines/2upr-pru.yaml"), "2upr-pru");
+}
+
+TEST(MachineFileUprPru, ResolveBuiltInName) { EXPECT_EQ(io::resolve_upr_pru("2upr-pru").l, 550.0); }
+
+TEST(MachineFileUprPru, EveryProblemNamedWithItsPlace) {
+  std::string s = good;
+  s.replace(s.find("l: 550"), 6, "l: -550");
+  s.replace(s.find("E: 210000"), 9, "E: 0");
+  const std::string e = error_of(write_tmp("neg", s));
+  EXPECT_NE(e.find("geometry.l' must be positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("limbs.upr.E' must be positive"), std::string::npos) << e;
+  EXPECT_NE(e.find(":2:"), std::string::npos) << e;  // line of the bad length
+  EXPECT_NE(e.find("2 problems"), std::string::npos) << e;
+}
+
+TEST(MachineFileUprPru, MissingKeyTypoNotANumberMalformed) {
+  std::string s = good;
+  s.replace(s.find(", l: 550"), 8, "");
+  EXPECT_NE(error_of(write_tmp("missing", s)).find("missing key 'geometry.l'"), std::string::npos);
+  s = good;
+  s.replace(s.find("l3:"), 3, "L3:");
+  EXPECT_NE(error_of(write_tmp("typo", s)).find("unknown key 'geometry.L3'"), std::string::npos);
+  s = good;
+  s.replace(s.find("d: 100"), 6, "d: abc");
+  EXPECT_NE(error_of(write_tmp("nan", s)).find("'limbs.upr.d' must be a number"), std::string::npos);
+  s = good;
+  s.replace(s.find("d: 100"), 6, "d: .nan");
+  EXPECT_NE(error_of(write_tmp("nan2", s)).find("must be finite"), std::string::npos);
+  EXPECT_NE(error_of(write_tmp("yaml", "machine: [2upr-pru\n")).find("not a valid YAML"), std::string::npos);
+  EXPECT_NE(error_of("/nonexistent/x.yaml").find("does not exist"), std::string::npos);
+  s = good;
+  s.replace(s.find("2upr-pru"), 8, "3ptt-2r");
+  EXPECT_NE(error_of(write_tmp("type", s)).find("expected '2upr-pru'"), std::string::npos);
+  s = good;
+  s.replace(s.find("G: 80000"), 8, "G: 50000");  // E/(2G) - 1 = 1.1 > 0.5
+  EXPECT_NE(error_of(write_tmp("nu", s)).find("Poisson"), std::string::npos);
+}
