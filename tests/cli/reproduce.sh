@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# pkm reproduce: unknown study; seed000 writes its report, results and figures.
+source "$(dirname "$0")/lib.bash"
+expect_exit 2 'unknown study' "$PKM" reproduce nosuch --out "$TMP/x"
+expect_absent "$TMP/x"
+expect_exit 0 'seed000: wrote' "$PKM" reproduce seed000 --out "$TMP/s0"
+for f in report.md results.json fig6_fz_all.png fig7_ones_all.png fig6_fz_z400.csv; do
+  [ -s "$TMP/s0/$f" ] || { echo "FAIL: missing $f"; fails=$((fails+1)); }
+done
+python3 - "$TMP/s0/results.json" <<'PY' || { echo "FAIL: results.json"; fails=$((fails+1)); }
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert len(j["table3"]) == 3
+assert max(abs(e) for e in j["table3"][1]["rel_error_vs_theory"]) < 5e-4
+assert j["eq23"]["max_abs_rel_error_vs_eq23"] < 0.015
+PY
+finish
