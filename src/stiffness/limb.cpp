@@ -18,9 +18,7 @@ Eigen::MatrixXd limb_compliance(const Limb& limb) {
   const Eigen::MatrixXd W = limb.W_O;
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(W.cols(), W.cols());
   for (const auto& seg : limb.segments) {
-    const Mat3 F = seg.local_frame();
-    const Vec6 H = beam::section_compliance(seg.section, seg.material);
-    C += beam::segment_compliance(seg, F, H, W);
+    C += beam::segment_compliance(seg, W);
   }
   return C;
 }

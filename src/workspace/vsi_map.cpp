@@ -1,5 +1,7 @@
 #include "pkm/workspace/vsi_map.hpp"
 
+#include <cmath>
+
 #include "pkm/machines/upr_pru/vsi_kernel.hpp"
 
 namespace pkm::workspace {
@@ -12,9 +14,15 @@ Map2D vsi_map(const machines::upr_pru::Model& m, const Vec6& W_o, double z, cons
   map.outer = beta;
   map.inner = gamma;
   const VsiKernel kernel(m, W_o);
+  std::vector<double> cg(gamma.size()), sg(gamma.size());  // per-column constants
+  for (std::size_t j = 0; j < gamma.size(); ++j) {
+    cg[j] = std::cos(gamma[j]);
+    sg[j] = std::sin(gamma[j]);
+  }
   sweep_rows<VsiRow>(
       map, [&](double b, VsiRow& row) { kernel.prepare_row(b, z, row); },
-      [&](const VsiRow& row, double g, double& kappa) { return kernel.vsi(row, g, kappa); }, progress);
+      [&](const VsiRow& row, std::size_t j, double& kappa) { return kernel.vsi(row, gamma[j], cg[j], sg[j], kappa); },
+      progress);
   return map;
 }
 

@@ -40,6 +40,9 @@ TEST(VsiKernel, EqualsGeneralEvaluation) {
     if (st != PoseStatus::ok) continue;
     const auto r = stiffness::evaluate(up::limbs(m, k), k.o, W);
     EXPECT_NEAR(kappa, r.vsi, 1e-9 * r.vsi);
+    Mat6 C;
+    ASSERT_EQ(kern.compliance_at_o(row, p.gamma, C), PoseStatus::ok);
+    EXPECT_TRUE(test::near_rel(C, r.C_o, 1e-7, 1e-9 * r.C_o.cwiseAbs().maxCoeff()));
   }
 }
 

@@ -24,8 +24,9 @@ struct Map2D {
 using Progress = std::function<void(std::size_t, std::size_t)>;
 
 /// Evaluates a map row by row on all cores (OpenMP). `prepare(outer, Row&)` computes the
-/// constants of a row once; `eval(const Row&, inner, double& value) -> PoseStatus` a pose. Each
-/// thread owns one Row, so the per-pose work does not allocate.
+/// constants of a row once; `eval(const Row&, j, double& value) -> PoseStatus` the pose at
+/// column j (inner[j]; the caller may keep per-column constants). Each thread owns one Row,
+/// so the per-pose work does not allocate.
 template <class Row, class Prepare, class Eval>
 void sweep_rows(Map2D& map, const Prepare& prepare, const Eval& eval, const Progress& progress = {}) {
   const std::size_t nr = map.outer.size(), nc = map.inner.size();
@@ -44,7 +45,7 @@ void sweep_rows(Map2D& map, const Prepare& prepare, const Eval& eval, const Prog
       PoseStatus* s = map.status.data() + r * nc;
       for (std::size_t j = 0; j < nc; ++j) {
         double x = 0;
-        s[j] = eval(row, map.inner[j], x);
+        s[j] = eval(row, j, x);
         v[j] = s[j] == PoseStatus::ok ? x : std::numeric_limits<double>::quiet_NaN();
       }
       const std::size_t d = ++done;

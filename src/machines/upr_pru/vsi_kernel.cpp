@@ -8,7 +8,7 @@ VsiKernel::VsiKernel(const Model& m, const Vec6& W_o)
     : m_(m),
       W_o_(W_o),
       H_upr_(beam::section_compliance(m.upr_section, m.upr_material)),
-      H_pru_(beam::section_compliance(m.pru_section, m.pru_material)) {}
+      G_pru_(beam::cantilever_compliance(m.l, beam::section_compliance(m.pru_section, m.pru_material))) {}
 
 void VsiKernel::prepare_row(double beta, double z, VsiRow& row) const {
   row.beta = beta;
@@ -34,39 +34,61 @@ void VsiKernel::prepare_row(double beta, double z, VsiRow& row) const {
   W.col(0) = spatial::line_force(A3 - B3, B3);
   W.col(1) = spatial::line_force(Vec3::UnitY(), A3);
   W.col(2) = spatial::couple(row.n);
-  beam::Segment s;
-  s.p0 = B3;
-  s.p1 = A3;
-  s.x_hint = Vec3::UnitY();
+  const Vec3 e = (A3 - B3) / m_.l;
+  Mat3 F;  // x along the R axis y, z along the limb
+  F << Vec3::UnitY(), e.cross(Vec3::UnitY()), e;
   row.K_pru.setZero();
-  if (!stiffness::add_limb_stiffness_lower<3>(s, s.local_frame(), H_pru_, W, row.K_pru)) row.status = PoseStatus::singular;
+  if (!stiffness::add_limb_stiffness_lower<3>(B3, F, G_pru_, W, row.K_pru)) row.status = PoseStatus::singular;
 }
 
-PoseStatus VsiKernel::vsi(const VsiRow& row, double gamma, double& kappa) const {
+PoseStatus VsiKernel::vsi(const VsiRow& row, double gamma, double cg, double sg, double& kappa) const {
+  Mat6 K;
+  const PoseStatus s = stiffness_lower(row, gamma, cg, sg, K);
+  if (s != PoseStatus::ok) return s;
+  return stiffness::vsi_from_lower(K, row.W_O, kappa);
+}
+
+PoseStatus VsiKernel::compliance_at_o(const VsiRow& row, double gamma, Mat6& C_o) const {
+  Mat6 K;
+  PoseStatus s = stiffness_lower(row, gamma, std::cos(gamma), std::sin(gamma), K);
+  if (s != PoseStatus::ok) return s;
+  const Eigen::LLT<Mat6, Eigen::Lower> llt(K);
+  if (llt.info() != Eigen::Success) return PoseStatus::singular;
+  for (int i = 0; i < 6; ++i)
+    if (!(llt.matrixLLT()(i, i) * llt.matrixLLT()(i, i) > stiffness::singular_tolerance * K(i, i)))
+      return PoseStatus::singular;
+  // C_o = X^T C_O X with X the wrench transport o -> O: [I 0; [o]x I]
+  const Mat6 X = spatial::wrench_transport(row.o, Vec3::Zero());
+  Mat6 XC = X;  // solve K Y = X  =>  Y = C_O X
+  llt.solveInPlace(XC);
+  C_o.noalias() = X.transpose() * XC;
+  return PoseStatus::ok;
+}
+
+PoseStatus VsiKernel::stiffness_lower(const VsiRow& row, double gamma, double cg, double sg, Mat6& K) const {
   if (row.status != PoseStatus::ok) return row.status;
   if (!(std::abs(gamma) < 0.5 * M_PI)) return PoseStatus::unreachable;
-  const double cg = std::cos(gamma), sg = std::sin(gamma);
   // R e_y = (sb sg, cg, cb sg): A_1,2 = o +- l1 R e_y
   const Vec3 v(row.sb * sg, cg, row.cb * sg);
-  Mat6 K = row.K_pru;
+  K = row.K_pru;
   for (int i = 0; i < 2; ++i) {
     const double sign = i == 0 ? 1.0 : -1.0;
     const Vec3 A = row.o + sign * m_.l1 * v;
     const Vec3 B(0, sign * m_.l2, 0);
-    const Vec3 e = (A - B).normalized();
+    const Vec3 d = A - B;
+    const double q = d.norm();
+    const Vec3 e = d / q;
     Mat6K<3> W;
     W.col(0) << e, B.cross(e);
     W.col(1) << row.u, B.cross(row.u);
     W.col(2) << Vec3::Zero(), row.n;
-    beam::Segment s;
-    s.p0 = B;
-    s.p1 = A;
     // local frame: y along u (exactly normal to the limb), z along the limb
     Mat3 F;
     F << row.u.cross(e), row.u, e;
-    if (!stiffness::add_limb_stiffness_lower<3>(s, F, H_upr_, W, K)) return PoseStatus::singular;
+    if (!stiffness::add_limb_stiffness_lower<3>(B, F, beam::cantilever_compliance(q, H_upr_), W, K))
+      return PoseStatus::singular;
   }
-  return stiffness::vsi_from_lower(K, row.W_O, kappa);
+  return PoseStatus::ok;
 }
 
 }  // namespace pkm::machines::upr_pru

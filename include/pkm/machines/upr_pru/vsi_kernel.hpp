@@ -4,6 +4,8 @@
 /// plane y = 0 and eq. 3 gives q3(beta, z)), so its stiffness is a row constant; the two UPR
 /// limbs are evaluated per gamma. Same model and results as limbs() + stiffness::evaluate().
 #include "pkm/machines/upr_pru/limbs.hpp"
+#include <cmath>
+
 #include "pkm/stiffness/fixed.hpp"
 
 namespace pkm::machines::upr_pru {
@@ -28,12 +30,23 @@ class VsiKernel {
 
   /// VSI (1/(N*mm)) at (row.beta, gamma rad, row.z); returns the pose status (kappa untouched
   /// unless ok).
-  PoseStatus vsi(const VsiRow& row, double gamma, double& kappa) const;
+  PoseStatus vsi(const VsiRow& row, double gamma, double& kappa) const {
+    return vsi(row, gamma, std::cos(gamma), std::sin(gamma), kappa);
+  }
+  /// Same with cos(gamma), sin(gamma) given (maps precompute them per column).
+  PoseStatus vsi(const VsiRow& row, double gamma, double cg, double sg, double& kappa) const;
+
+  /// Lower triangle of K_O (about O) at (row.beta, gamma, row.z).
+  PoseStatus stiffness_lower(const VsiRow& row, double gamma, double cg, double sg, Mat6& K_O) const;
+
+  /// Compliance at o (mm/N, 1/N, rad/(N*mm)), as stiffness::evaluate() gives it.
+  PoseStatus compliance_at_o(const VsiRow& row, double gamma, Mat6& C_o) const;
 
  private:
   Model m_;
   Vec6 W_o_;
-  Vec6 H_upr_, H_pru_;
+  Vec6 H_upr_;
+  beam::Cantilever G_pru_;
 };
 
 }  // namespace pkm::machines::upr_pru
