@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The main job: installs the Debian packages pkm needs, builds it, and reproduces the seed
+# studies into out/ (tables, figures, report.md per study).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+mkdir -p out
+for study in seed000; do
+  build/bin/pkm reproduce "$study" --out "out/$study"
+done
+echo "main job done: see out/*/report.md"
