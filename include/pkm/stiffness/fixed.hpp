@@ -35,12 +35,12 @@ inline bool cholesky_in_place(Eigen::Matrix<double, N, N>& A) {
 /// Solves L X = B in place for X (L: lower triangle of a cholesky_in_place() result).
 template <int N, int M>
 inline void lower_solve_in_place(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, M>& B) {
-  for (int c = 0; c < M; ++c)
-    for (int i = 0; i < N; ++i) {
-      double s = B(i, c);
-      for (int k = 0; k < i; ++k) s -= L(i, k) * B(k, c);
-      B(i, c) = s / L(i, i);
-    }
+  double inv[N];
+  for (int i = 0; i < N; ++i) inv[i] = 1.0 / L(i, i);
+  for (int i = 0; i < N; ++i) {
+    for (int k = 0; k < i; ++k) B.row(i) -= L(i, k) * B.row(k);
+    B.row(i) *= inv[i];
+  }
 }
 
 /// Adds one limb's K_O contribution J_w C^-1 J_w^T (eq. 21) to the LOWER triangle of K_O.
