@@ -13,22 +13,32 @@ namespace pkm::machines::ptt3_2r {
 namespace {
 
 // pkm internal units -> SI
-constexpr double kM = 1e-3;         // mm -> m
-constexpr double kKg = 1e3;         // t -> kg
-constexpr double kKgM2 = 1e-3;      // t*mm^2 -> kg*m^2
-constexpr double kMs2 = 1e-3;       // mm/s^2 -> m/s^2
+constexpr double kM = 1e-3;     // mm -> m
+constexpr double kKg = 1e3;     // t -> kg
+constexpr double kKgM2 = 1e-3;  // t*mm^2 -> kg*m^2
+constexpr double kMs2 = 1e-3;   // mm/s^2 -> m/s^2
 
-std::string num(double v) { return fmt::format("{:.17g}", v); }
-std::string vec(const Vec3& v) { return fmt::format("{:.17g} {:.17g} {:.17g}", v.x(), v.y(), v.z()); }
+std::string num(double v) {
+  return fmt::format("{:.17g}", v);
+}
+std::string vec(const Vec3& v) {
+  return fmt::format("{:.17g} {:.17g} {:.17g}", v.x(), v.y(), v.z());
+}
 std::string quat(const Mat3& R) {
   Eigen::Quaterniond q(R);
   q.normalize();
   return fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}", q.w(), q.x(), q.y(), q.z());
 }
 
-Mat3 rot_x(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
-Mat3 rot_y(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
-Mat3 rot_z(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
+Mat3 rot_x(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 rot_y(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 rot_z(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
 
 }  // namespace
 
@@ -38,6 +48,9 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
           fmt::format("MJCF point_inertia must be a finite value > 1e-15 kg m^2, got {}", opt.point_inertia));
   require(opt.timestep > 0 && std::isfinite(opt.timestep),
           fmt::format("MJCF timestep must be positive (s), got {}", opt.timestep));
+  require(std::isfinite(opt.constraint_timeconst) && opt.constraint_timeconst >= 2 * opt.timestep,
+          fmt::format("MJCF constraint_timeconst must be >= 2 timestep = {} s, got {}", 2 * opt.timestep,
+                      opt.constraint_timeconst));
   validate_finite(opt.reference, "MJCF reference pose");
   const Kinematics k = inverse_kinematics_checked(m, opt.reference);
 
@@ -65,11 +78,13 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
   if (opt.visuals) {
     const double top = (k.s.maxCoeff() + 0.5 * m.stroke_length) * kM;
     out("    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>\n");
-    out(fmt::format("    <geom name=\"table\" type=\"box\" pos=\"0 0 -0.02\" size=\"{} {} 0.02\" rgba=\"0.5 0.5 0.55 1\"/>\n",
-                    num(m.screw_radius * kM), num(m.screw_radius * kM)));
+    out(fmt::format(
+        "    <geom name=\"table\" type=\"box\" pos=\"0 0 -0.02\" size=\"{} {} 0.02\" rgba=\"0.5 0.5 0.55 1\"/>\n",
+        num(m.screw_radius * kM), num(m.screw_radius * kM)));
     for (int i = 0; i < 3; ++i) {
       const Vec3 a = m.screw_radius * m.u(i) * kM;
-      out(fmt::format("    <geom name=\"screw{}\" type=\"cylinder\" fromto=\"{} {} 0 {} {} {}\" size=\"0.02\" "
+      out(
+          fmt::format("    <geom name=\"screw{}\" type=\"cylinder\" fromto=\"{} {} 0 {} {} {}\" size=\"0.02\" "
                       "rgba=\"0.7 0.7 0.7 1\"/>\n",
                       i + 1, num(a.x()), num(a.y()), num(a.x()), num(a.y()), num(top)));
     }
@@ -85,7 +100,8 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
     out(fmt::format("      <inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>\n", num(m.saddle_mass * kKg),
                     num(Ip), num(Ip), num(Ip)));
     if (opt.visuals)
-      out(fmt::format("      <geom type=\"box\" size=\"0.05 0.05 0.04\" rgba=\"0.2 0.4 0.8 1\"/>\n"
+      out(
+          fmt::format("      <geom type=\"box\" size=\"0.05 0.05 0.04\" rgba=\"0.2 0.4 0.8 1\"/>\n"
                       "      <geom type=\"capsule\" fromto=\"0 0 0 {}\" size=\"0.015\" rgba=\"0.2 0.4 0.8 1\"/>\n",
                       vec(-m.saddle_offset * u * kM)));
     // Link frame R_link = Q_i Ry(alpha) Rx(beta) (kinematics.hpp); hinge axes in that frame at the
@@ -111,7 +127,8 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
       if (opt.visuals)
         out(fmt::format("        <geom type=\"capsule\" fromto=\"0 0 0 0 0 {}\" size=\"{}\" rgba=\"0.9 0.6 0.1 1\"/>\n",
                         num(-L * kM), num(r * kM)));
-      out(fmt::format("        <site name=\"leg{}{}_end\" pos=\"0 0 {}\" size=\"0.008\"/>\n", i + 1, tag, num(-L * kM)));
+      out(fmt::format("        <site name=\"leg{}{}_end\" pos=\"0 0 {}\" size=\"0.008\"/>\n", i + 1, tag,
+                      num(-L * kM)));
       out("      </body>\n");
     }
     out("    </body>\n");
@@ -133,16 +150,18 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
                         vec(a * kM)));
     }
   out(fmt::format("      <body name=\"H1\" pos=\"0 0 0\" quat=\"{}\">\n", quat(rot_z(th1))));
-  out(fmt::format("        <joint name=\"C\" type=\"hinge\" pos=\"0 0 0\" axis=\"0 0 1\" ref=\"{}\" armature=\"{}\"/>\n",
-                  num(th1), num(m.rotor_inertia_C * kKgM2)));
+  out(fmt::format(
+      "        <joint name=\"C\" type=\"hinge\" pos=\"0 0 0\" axis=\"0 0 1\" ref=\"{}\" armature=\"{}\"/>\n", num(th1),
+      num(m.rotor_inertia_C * kKgM2)));
   out(fmt::format("        <inertial pos=\"{}\" mass=\"{}\" diaginertia=\"{}\"/>\n", vec(m.h1_com * kM),
                   num(m.h1_mass * kKg), vec(m.h1_inertia * kKgM2)));
   if (opt.visuals)
     out(fmt::format("        <geom type=\"capsule\" fromto=\"0 0 0 {}\" size=\"0.04\" rgba=\"0.6 0.6 0.65 1\"/>\n",
                     vec(m.d2 * kM)));
   out(fmt::format("        <body name=\"H2\" pos=\"{}\" quat=\"{}\">\n", vec(m.d2 * kM), quat(rot_x(th2))));
-  out(fmt::format("          <joint name=\"A\" type=\"hinge\" pos=\"0 0 0\" axis=\"1 0 0\" ref=\"{}\" armature=\"{}\"/>\n",
-                  num(th2), num(m.rotor_inertia_A * kKgM2)));
+  out(fmt::format(
+      "          <joint name=\"A\" type=\"hinge\" pos=\"0 0 0\" axis=\"1 0 0\" ref=\"{}\" armature=\"{}\"/>\n",
+      num(th2), num(m.rotor_inertia_A * kKgM2)));
   out(fmt::format("          <inertial pos=\"{}\" mass=\"{}\" diaginertia=\"{}\"/>\n", vec(m.h2_com * kM),
                   num(m.h2_mass * kKg), vec(m.h2_inertia * kKgM2)));
   if (opt.visuals)
@@ -157,8 +176,10 @@ std::string to_mjcf(const Model& m, const MjcfOptions& opt) {
   out("  <equality>\n");
   for (int i = 0; i < 3; ++i)
     for (char tag : {'a', 'b'})
-      out(fmt::format("    <connect name=\"leg{0}{1}\" body1=\"leg{0}{1}\" body2=\"platform\" anchor=\"0 0 {2}\"/>\n",
-                      i + 1, tag, num(-L * kM)));
+      out(
+          fmt::format("    <connect name=\"leg{0}{1}\" body1=\"leg{0}{1}\" body2=\"platform\" anchor=\"0 0 {2}\" "
+                      "solref=\"{3} 1\"/>\n",
+                      i + 1, tag, num(-L * kM), num(opt.constraint_timeconst)));
   out("  </equality>\n");
 
   out("  <actuator>\n");

@@ -47,6 +47,10 @@ struct MjcfOptions {
   bool visuals = true;
   /// Integrator time step written in <option>, s (only for simulation in the viewer).
   double timestep = 1e-3;
+  /// Time constant of MuJoCo's soft loop closures (connect solref = "timeconst 1"), s; at least
+  /// 2 timestep. Only affects simulation: the check uses efc_J and efc_pos, not the softness.
+  /// 4 ms keeps a gravity-compensated pose within 0.1 mm over 2 s (MuJoCo's default 20 ms: 0.6 mm).
+  double constraint_timeconst = 4e-3;
   /// The <mujoco model="..."> name.
   std::string name = "3ptt-2r";
 };
