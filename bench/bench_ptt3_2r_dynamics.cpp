@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <ctime>
 #include <vector>
 
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
@@ -14,6 +15,22 @@
 namespace {
 
 namespace ptt = pkm::machines::ptt3_2r;
+
+// CPU time of the whole process (all threads), s.
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Counters: wall-clock rate, and the core time per point summed over all threads, which gives
+// the rate two otherwise idle cores would reach (the wall rate suffers when the machine is shared).
+void set_counters(benchmark::State& state, std::size_t n, double cpu_s) {
+  const double pts = static_cast<double>(n) * static_cast<double>(state.iterations());
+  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["core_ns_per_point"] = 1e9 * cpu_s / pts;
+  state.counters["points_per_s_2_idle_cores"] = 2.0 * pts / cpu_s;
+}
 using ptt::Vec5;
 
 struct Point {
@@ -69,16 +86,13 @@ void BM_baseline_dynamic_eigen(benchmark::State& state) {
   const ptt::Model m = ptt::Model::defaults();
   const ptt::Bodies bodies = ptt::bodies(m);
   const auto& pts = points();
+  const double c0 = process_cpu_s();
   for (auto _ : state) {
     double acc = 0;
     for (const auto& p : pts) acc += baseline_point(m, bodies, p)(0);
     benchmark::DoNotOptimize(acc);
   }
-  state.counters["points_per_s"] =
-      benchmark::Counter(static_cast<double>(pts.size()), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(pts.size()),
-                                                      benchmark::Counter::kIsIterationInvariantRate |
-                                                          benchmark::Counter::kInvert);
+  set_counters(state, pts.size(), process_cpu_s() - c0);
 }
 
 void BM_pkm_fixed_size(benchmark::State& state) {
@@ -88,6 +102,7 @@ void BM_pkm_fixed_size(benchmark::State& state) {
   const auto& pts = points();
   const long n = static_cast<long>(pts.size());
   std::vector<double> out(pts.size());
+  const double c0 = process_cpu_s();
   for (auto _ : state) {
 #pragma omp parallel num_threads(threads)
     {
@@ -103,11 +118,7 @@ void BM_pkm_fixed_size(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["points_per_s"] =
-      benchmark::Counter(static_cast<double>(pts.size()), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["s_per_point"] = benchmark::Counter(static_cast<double>(pts.size()),
-                                                      benchmark::Counter::kIsIterationInvariantRate |
-                                                          benchmark::Counter::kInvert);
+  set_counters(state, pts.size(), process_cpu_s() - c0);
 }
 
 }  // namespace

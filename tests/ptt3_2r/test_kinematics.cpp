@@ -24,6 +24,8 @@ std::vector<Vec5> sample_poses() {
   poses.push_back(x);
   x << -120, -215, 0, -3, 1.2;
   poses.push_back(x);
+  x << 0, -290, 300, 0.1, 0.1;  // near-singular: leg 1 almost horizontal (bend 81.9 deg, J row ~ 7)
+  poses.push_back(x);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
   while (poses.size() < 40) {

@@ -56,7 +56,8 @@ Kinematics inverse_kinematics(const Model& m, const Vec5& x) {
   const double L = m.link_length, Re = m.plan_offset();
   for (int i = 0; i < 3; ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
-    const Vec3 u = m.u(i), t = m.t(i);
+    const double ca = std::cos(m.screw_angle[si]), sa = std::sin(m.screw_angle[si]);
+    const Vec3 u(ca, sa, 0.0), t(-sa, ca, 0.0);
     k.u[si] = u;
     k.t[si] = t;
     const double rx = k.p.x() - Re * u.x(), ry = k.p.y() - Re * u.y();
@@ -171,7 +172,7 @@ Vec5 actuator_accelerations(const Kinematics& kin, const Vec5& x_dot, const Vec5
   return q;
 }
 
-Mat3 link_rotation(const Model& m, const Kinematics& kin, int leg) {
+Mat3 link_rotation(const Model& /*m*/, const Kinematics& kin, int leg) {
   // R = Q Ry(alpha) Rx(beta) without trigonometry: with n = (nu, nt, nz) in Q = [u t e_z],
   // cos(beta) = sqrt(nu^2 + nz^2), sin(beta) = -nt, cos(alpha) = nz / cos(beta), sin(alpha) = nu / cos(beta).
   const Vec3 ez = Vec3::UnitZ();
