@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cstdio>
+#include <iostream>
 
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "support/near.hpp"
@@ -212,6 +213,40 @@ TEST(Ptt3Dynamics, BadInputsAndPosesAreReported) {
   bad(2) = NAN;
   EXPECT_THROW(inverse_dynamics_checked(m, x, bad, Vec5::Zero(), Vec3::Zero()), InvalidInput);
   EXPECT_THROW(inverse_dynamics_checked(m, x, Vec5::Zero(), Vec5::Zero(), Vec3(INFINITY, 0, 0)), InvalidInput);
+}
+
+}  // namespace
+}  // namespace pkm::machines::ptt3_2r
+
+namespace pkm::machines::ptt3_2r {
+namespace {
+
+TEST(Ptt3Dynamics, CouplingReportOverTheWorkspace) {
+  const Model m = Model::defaults();
+  double worst = 0, worst_r = 0;
+  for (double r = 0; r <= 250; r += 50)
+    for (double phi = 0; phi < 2 * M_PI; phi += M_PI / 6)
+      for (double th2 : {-0.6, 0.0, 0.6}) {
+        Vec5 x;
+        x << r * std::cos(phi), r * std::sin(phi), 400, phi, th2;
+        const JointSpace js = joint_space(m, inverse_kinematics_checked(m, x), Vec5::Zero());
+        const Coupling c = coupling(js, Vec5::Zero());
+        if (c.max_normalized > worst) {
+          worst = c.max_normalized;
+          worst_r = r;
+        }
+        EXPECT_TRUE(c.cross_force.isZero());
+        EXPECT_EQ(c.coriolis_share, 0.0);
+      }
+  Vec5 x;
+  x << 0, 0, 400, 0, 0;
+  const JointSpace js = joint_space(m, inverse_kinematics_checked(m, x), Vec5::Zero());
+  Eigen::IOFormat f(5, 0, ", ", "\n", "  [", "]");
+  std::cout << "[ coupling ] M(q) at home (t; t*mm; t*mm^2):\n" << js.M.format(f) << "\n"
+            << "[ coupling ] max |M_ij|/sqrt(M_ii M_jj) over r <= 250 mm: " << worst << " (at r = " << worst_r
+            << " mm)\n";
+  EXPECT_GT(worst, 0.05);
+  EXPECT_LT(worst, 0.9);
 }
 
 }  // namespace
