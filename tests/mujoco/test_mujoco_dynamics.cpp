@@ -293,6 +293,22 @@ TEST(MujocoModel, CompilesAssembledWithTheModelsMasses) {
   }
 }
 
+TEST(MujocoModel, WriterRejectsBadOptions) {
+  const Model pm = Model::defaults();
+  MjcfOptions far;
+  far.reference << 600, 0, 500, 0, 0;  // |p_xy - R_eff u_i| >= L for leg 2
+  EXPECT_THROW(to_mjcf(pm, far), PoseError);
+  MjcfOptions tiny;
+  tiny.point_inertia = 0;
+  EXPECT_THROW(to_mjcf(pm, tiny), InvalidInput);
+  MjcfOptions soft;
+  soft.constraint_timeconst = 1e-4;  // below 2 timestep
+  EXPECT_THROW(to_mjcf(pm, soft), InvalidInput);
+  Model bad = pm;
+  bad.link_length = -1;
+  EXPECT_THROW(to_mjcf(bad), InvalidInput);
+}
+
 TEST(MujocoModel, JointValuesEqualPkmCoordinates) {
   // Closing the loops with MuJoCo's own residuals reproduces pkm's inverse kinematics: saddle
   // heights (slide values) and the Hooke angles alpha, beta of every link.
@@ -471,20 +487,47 @@ TEST(MujocoDynamics, TaskInertiaEqualsProjectedMujocoMassMatrix) {
   }
 }
 
-TEST(MujocoDynamics, ReflectedDriveInertiaAsArmature) {
-  // The drives' reflected inertias are written as joint armature; pkm adds them to M_ii.
+TEST(MujocoDynamics, ModifiedMachineWithDriveInertiaAgreesWithPkm) {
+  // The writer is generic in the model: uneven screw angles, other lengths, masses, COMs and
+  // inertias, gravity not along -z; the drives' reflected inertias become joint armature
+  // (pkm adds them to M_ii).
   Model pm = Model::defaults();
+  pm.screw_angle = {80 * units::deg, 205 * units::deg, 340 * units::deg};
+  pm.screw_radius = 800;
+  pm.saddle_offset = 280;
+  pm.platform_radius = 300;
+  pm.link_length = 520;
+  pm.link_spacing = 150;
+  pm.link_radius = 18;
+  pm.saddle_mass = 12 * units::kg;
+  pm.link_mass = 2.1 * units::kg;
+  pm.platform_mass = 17 * units::kg;
+  pm.h1_mass = 9 * units::kg;
+  pm.h1_com = Vec3(15, -10, -60);
+  pm.h1_inertia = Vec3(70, 90, 40);
+  pm.d2 = Vec3(10, 5, -150);
+  pm.h2_mass = 11 * units::kg;
+  pm.h2_com = Vec3(20, 8, -90);
+  pm.h2_inertia = Vec3(50, 65, 25);
+  pm.d_tip = Vec3(0, 10, -200);
+  pm.gravity = Vec3(300, -200, -9800);
   pm.screw_reflected_mass = 2.5 * units::kg;
   pm.rotor_inertia_C = 0.01 * units::kg_m2;
   pm.rotor_inertia_A = 0.004 * units::kg_m2;
   MjMachine mj(pm);
   std::mt19937 rng(5);
-  for (int n = 0; n < 10; ++n) {
+  double worst = 0;
+  for (int n = 0; n < 20; ++n) {
     const RandomState r = random_state(rng);
     const MjState s = mujoco_efforts(mj, r.x, r.xd, r.xdd, r.F);
     const InverseDynamics id = inverse_dynamics_checked(pm, r.x, r.xd, r.xdd, r.F);
+    EXPECT_LT(s.pos_residual, kClosure);
+    EXPECT_LT(s.acc_residual, kClosure);
     EXPECT_TRUE(test::near_rel(s.tau, id.tau.total, kEffortTol)) << "x = " << r.x.transpose();
+    worst = std::max(worst, worst_rel(s.tau, id.tau.total));
   }
+  std::cout << "[mujoco] modified machine with drive inertia, 20 random states: worst relative effort difference "
+            << worst << "\n";
 }
 
 }  // namespace
