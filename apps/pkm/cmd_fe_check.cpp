@@ -1,0 +1,142 @@
+// pkm fe-check: an independent finite-element check (CalculiX) of the stiffness at one pose.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "pkm/core/units.hpp"
+#include "pkm/fe/check.hpp"
+#include "pkm/io/json.hpp"
+#include "pkm/io/machine_file.hpp"
+#include "pkm/io/output.hpp"
+#include "pkm/machines/upr_pru/limbs.hpp"
+
+namespace pkm::cli {
+namespace {
+
+struct Options {
+  std::string machine = "2upr-pru";
+  double beta = 0, gamma = 0, z = 400;
+  std::string wrench;
+  std::string model = "beam", mesh = "medium", coupling = "distributing";
+  std::string out;
+  std::string ccx, gmsh;
+  int threads = 0;
+  bool json = false;
+};
+
+void print_matrix(const char* title, const Mat6& M) {
+  fmt::print("{}\n", title);
+  for (int i = 0; i < 6; ++i) {
+    fmt::print("  ");
+    for (int j = 0; j < 6; ++j) fmt::print("{:>13}", fmt_num(M(i, j)));
+    fmt::print("\n");
+  }
+}
+
+nlohmann::json side(const Mat6& C, const Vec6& D) {
+  return {{"compliance", io::to_json(C)}, {"deformation", io::to_json_vector(D)}};
+}
+
+void run(const Options& o) {
+  const auto model = io::resolve_upr_pru(o.machine);
+  machines::upr_pru::Pose pose{require_finite("--beta", o.beta) * units::deg,
+                               require_finite("--gamma", o.gamma) * units::deg, require_finite("--z", o.z)};
+  const Vec6 W = parse_wrench("--wrench", o.wrench);
+  fe::Options fo;
+  fo.model = fe::parse_model(o.model);
+  fo.mesh = fe::parse_mesh(o.mesh);
+  fo.coupling = fe::parse_coupling(o.coupling);
+  fo.ccx.executable = o.ccx;
+  require(o.threads >= 0, fmt::format("--threads: expected a count >= 0, got {}", o.threads));
+  fo.ccx.threads = o.threads;
+  fo.gmsh = o.gmsh;
+  require(!o.out.empty(), "--out: give the folder for the deck, the mesh and the CalculiX output");
+  const auto kin = machines::upr_pru::inverse_kinematics_checked(model, pose);
+  const auto limbs = machines::upr_pru::limbs(model, kin);
+  fe::find_ccx(fo.ccx);  // exit 2 before anything is written when ccx is missing
+  io::StagedDir staged(o.out);
+  const auto c = fe::compare(limbs, kin.o, W, fo, staged.path("."));
+  staged.commit();
+
+  if (o.json) {
+    nlohmann::json j;
+    j["machine"] = o.machine;
+    j["pose"] = {{"beta_deg", o.beta}, {"gamma_deg", o.gamma}, {"z_mm", o.z}};
+    j["platform_origin_mm"] = {kin.o.x(), kin.o.y(), kin.o.z()};
+    j["wrench_at_o"] = io::to_json_vector(W);
+    j["model"] = fe::to_string(fo.model);
+    if (fo.model == fe::ModelKind::solid) {
+      j["mesh"] = fe::to_string(fo.mesh);
+      j["coupling"] = fe::to_string(fo.coupling);
+    }
+    j["fe"] = side(c.fe.C_o, c.fe.D_o);
+    j["analytic"] = side(c.analytic.C_o, c.analytic.D_o);
+    j["relative_error"] = side(c.C_rel, c.D_rel);
+    j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
+    j["nodes"] = c.fe.nodes;
+    j["elements"] = c.fe.elements;
+    j["equations"] = c.fe.equations;
+    j["solver_seconds"] = c.fe.solver_seconds;
+    j["mesh_seconds"] = c.fe.mesh_seconds;
+    j["constraint_residual"] = c.fe.constraint_residual;
+    j["out_dir"] = o.out;
+    j["units"] = {{"compliance", "at o, rows/cols x y z rx ry rz: mm/N, 1/N, rad/(N*mm)"},
+                  {"deformation", "dx dy dz (mm), rx ry rz (rad)"},
+                  {"wrench_at_o", "N, N*mm"},
+                  {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"}};
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  fmt::print("Finite-element check (CalculiX, {} model{}) of the 2-UPR-PRU at beta = {} deg, gamma = {} deg, z_o = {} mm\n",
+             fe::to_string(fo.model),
+             fo.model == fe::ModelKind::solid
+                 ? fmt::format(", {} mesh, {} end faces", fe::to_string(fo.mesh), fe::to_string(fo.coupling))
+                 : "",
+             o.beta, o.gamma, o.z);
+  fmt::print("{} nodes, {} elements, {} constraint equations; ccx {:.2f} s{}; worst constraint residual {:.2g}\n",
+             c.fe.nodes, c.fe.elements, c.fe.equations, c.fe.solver_seconds,
+             fo.model == fe::ModelKind::solid ? fmt::format(", gmsh {:.2f} s", c.fe.mesh_seconds) : "",
+             c.fe.constraint_residual);
+  fmt::print("deck, mesh and ccx output in {}\n\n", o.out);
+  print_matrix("FE compliance at o (rows/cols x y z rx ry rz; mm/N, 1/N, rad/(N*mm)):", c.fe.C_o);
+  print_matrix("analytic compliance at o:", c.analytic.C_o);
+  print_matrix("relative error (%):", 100.0 * c.C_rel);
+  const char* names[6] = {"dx (mm)", "dy (mm)", "dz (mm)", "rx (rad)", "ry (rad)", "rz (rad)"};
+  fmt::print("\ndeformation at o under W = [{}] (N, N*mm):\n", fmt::join(std::vector<double>(W.data(), W.data() + 6), ", "));
+  fmt::print("  {:<9} {:>13} {:>13} {:>10}\n", "", "FE", "analytic", "error %");
+  for (int i = 0; i < 6; ++i)
+    fmt::print("  {:<9} {:>13} {:>13} {:>10.4f}\n", names[i], fmt_num(c.fe.D_o(i)), fmt_num(c.analytic.D_o(i)),
+               100.0 * c.D_rel(i));
+  fmt::print("\nworst relative error: compliance {:.4f} %, deformation {:.4f} %\n", 100.0 * c.max_C_rel,
+             100.0 * c.max_D_rel);
+}
+
+const Command reg([](CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  auto* sub = app.add_subcommand("fe-check",
+                                 "Independent finite-element check (CalculiX ccx) of the stiffness at one pose: FE "
+                                 "compliance and deformation next to the analytic model's");
+  sub->add_option("--machine", opt->machine, "built-in name '2upr-pru' or a machine file (YAML)")->capture_default_str();
+  sub->add_option("--beta", opt->beta, "rotation about y, deg")->required();
+  sub->add_option("--gamma", opt->gamma, "rotation about u, deg")->required();
+  sub->add_option("--z", opt->z, "height z_o of the platform origin o, mm")->required();
+  sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm")->required();
+  sub->add_option("--model", opt->model, "beam (Timoshenko beams, exact) or solid (gmsh-meshed rods)")
+      ->capture_default_str();
+  sub->add_option("--mesh", opt->mesh, "solid model mesh: coarse, medium or fine")->capture_default_str();
+  sub->add_option("--coupling", opt->coupling, "solid model end faces: rigid or distributing (RBE3-type)")
+      ->capture_default_str();
+  sub->add_option("--out", opt->out, "folder for the deck (.inp), the mesh and the ccx output (.dat, .log)")
+      ->required();
+  sub->add_option("--ccx", opt->ccx, "CalculiX executable (default: $PKM_CCX, else ccx on PATH)");
+  sub->add_option("--gmsh", opt->gmsh, "gmsh executable for the solid model (default: $PKM_GMSH, else gmsh on PATH)");
+  sub->add_option("--threads", opt->threads, "threads for ccx (default: $OMP_NUM_THREADS, else 2)");
+  sub->add_flag("--json", opt->json, "one JSON object on stdout");
+  sub->callback([opt] { run(*opt); });
+});
+
+}  // namespace
+}  // namespace pkm::cli
