@@ -92,32 +92,37 @@ void run(const Options& o) {
   const ptt::Model model = io::resolve_ptt3_2r(o.machine);
   const std::vector<Row> rows = read_states(o.states);
   const auto n = static_cast<long>(rows.size());
+  // per row only what the output needs (a Kinematics per row would be ~1 kB)
   std::vector<ptt::Effort> eff(rows.size());
-  std::vector<ptt::Kinematics> kin(rows.size());
+  std::vector<Vec3> s(rows.size());
+  std::vector<PoseStatus> status(rows.size(), PoseStatus::ok);
   const ptt::Bodies bodies = ptt::bodies(model);
+  auto task = [&](const Row& r) { return ptt::Vec5(r.v[1], r.v[2], r.v[3], r.v[4], r.v[5]); };
 #pragma omp parallel
   {
     ptt::Motions work;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
-      const double* v = rows[static_cast<std::size_t>(i)].v;
-      const ptt::Vec5 x(v[1], v[2], v[3], v[4], v[5]), xd(v[6], v[7], v[8], v[9], v[10]),
-          xdd(v[11], v[12], v[13], v[14], v[15]);
-      auto& k = kin[static_cast<std::size_t>(i)];
-      k = ptt::inverse_kinematics(model, x);
+      const auto si = static_cast<std::size_t>(i);
+      const double* v = rows[si].v;
+      const ptt::Vec5 xd(v[6], v[7], v[8], v[9], v[10]), xdd(v[11], v[12], v[13], v[14], v[15]);
+      const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[si]));
+      status[si] = k.status;
+      s[si] = k.s;
       if (k.status == PoseStatus::ok)
-        ptt::inverse_dynamics(model, bodies, k, xd, xdd, Vec3(v[16], v[17], v[18]), work, eff[static_cast<std::size_t>(i)]);
+        ptt::inverse_dynamics(model, bodies, k, xd, xdd, Vec3(v[16], v[17], v[18]), work, eff[si]);
     }
   }
   std::string text = std::string(kOutHeader) + "\n";
   text.reserve(rows.size() * 120);
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& k = kin[i];
-    if (k.status != PoseStatus::ok)
+    if (status[i] != PoseStatus::ok) {
+      const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[i]));
       throw PoseError(k.status, fmt::format("{}:{}: state at t = {} s: {}", o.states, rows[i].line, rows[i].v[0], k.message));
+    }
     const auto& tau = eff[i].total;
     fmt::format_to(std::back_inserter(text), "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
-                   rows[i].v[0], k.s(0), k.s(1), k.s(2), tau(0), tau(1), tau(2), tau(3) / units::N_m, tau(4) / units::N_m);
+                   rows[i].v[0], s[i](0), s[i](1), s[i](2), tau(0), tau(1), tau(2), tau(3) / units::N_m, tau(4) / units::N_m);
   }
   io::atomic_write(o.out, text);
 }
