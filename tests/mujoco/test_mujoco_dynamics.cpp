@@ -315,17 +315,23 @@ TEST(MujocoModel, JointValuesEqualPkmCoordinates) {
   const Model pm = Model::defaults();
   MjMachine mj(pm);
   std::mt19937 rng(7);
+  double worst_s = 0, worst_angle = 0, worst_rate = 0, worst_acc = 0;
   for (int n = 0; n < 10; ++n) {
     const RandomState r = random_state(rng);
     const Kinematics kin = inverse_kinematics_checked(pm, r.x);
     const double res = close_position(mj, r.x);
     EXPECT_LT(res, kClosure);
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(mj.d->qpos[mj.qpos_of_dof(mj.slide_dof[static_cast<std::size_t>(i)])] / kM, kin.s(i), 1e-9);
+      const double s_mj = mj.d->qpos[mj.qpos_of_dof(mj.slide_dof[static_cast<std::size_t>(i)])] / kM;
+      EXPECT_NEAR(s_mj, kin.s(i), 1e-9);
+      worst_s = std::max(worst_s, std::abs(s_mj - kin.s(i)));
       for (int side = 0; side < 2; ++side) {
         const auto& hd = mj.hooke_dof[static_cast<std::size_t>(2 * i + side)];
-        EXPECT_NEAR(mj.d->qpos[mj.qpos_of_dof(hd[0])], kin.hooke[static_cast<std::size_t>(i)].alpha, 1e-12);
-        EXPECT_NEAR(mj.d->qpos[mj.qpos_of_dof(hd[1])], kin.hooke[static_cast<std::size_t>(i)].beta, 1e-12);
+        const auto& hk = kin.hooke[static_cast<std::size_t>(i)];
+        EXPECT_NEAR(mj.d->qpos[mj.qpos_of_dof(hd[0])], hk.alpha, 1e-12);
+        EXPECT_NEAR(mj.d->qpos[mj.qpos_of_dof(hd[1])], hk.beta, 1e-12);
+        worst_angle = std::max({worst_angle, std::abs(mj.d->qpos[mj.qpos_of_dof(hd[0])] - hk.alpha),
+                                std::abs(mj.d->qpos[mj.qpos_of_dof(hd[1])] - hk.beta)});
       }
     }
     // saddle rates and accelerations agree with pkm's J and J_dot
@@ -335,8 +341,13 @@ TEST(MujocoModel, JointValuesEqualPkmCoordinates) {
       const int v = mj.slide_dof[static_cast<std::size_t>(i)];
       EXPECT_NEAR(s.qvel(v) / kM, qd(i), 1e-9 * (1 + std::abs(qd(i))));
       EXPECT_NEAR(s.qacc(v) / kM, qdd(i), 1e-9 * (1 + std::abs(qdd(i))));
+      worst_rate = std::max(worst_rate, test::rel_err(s.qvel(v) / kM, qd(i)));
+      worst_acc = std::max(worst_acc, test::rel_err(s.qacc(v) / kM, qdd(i)));
     }
   }
+  std::cout << "[mujoco] joint values: worst |s_mj - s| " << worst_s << " mm, worst Hooke angle difference "
+            << worst_angle << " rad, slide rates " << worst_rate << " rel., slide accelerations " << worst_acc
+            << " rel.\n";
 }
 
 TEST(MujocoDynamics, StaticGravityOnly) {
@@ -461,6 +472,8 @@ TEST(MujocoModel, HoldsAGravityCompensatedPoseInSimulation) {
   EXPECT_LT((p - x.head<3>() * kM).norm(), 2e-4);  // m, after 1 s
   EXPECT_LT(worst_res, 2e-4);                      // m
   EXPECT_EQ(mj.d->warning[mjWARN_BADQACC].number, 0);
+  std::cout << "[mujoco] 1 s simulated at a gravity-compensated pose: platform drift " << (p - x.head<3>() * kM).norm()
+            << " m, worst |efc_pos| " << worst_res << " m\n";
 }
 
 TEST(MujocoDynamics, TaskInertiaEqualsProjectedMujocoMassMatrix) {
@@ -469,6 +482,7 @@ TEST(MujocoDynamics, TaskInertiaEqualsProjectedMujocoMassMatrix) {
   const Model pm = Model::defaults();
   MjMachine mj(pm);
   std::mt19937 rng(11);
+  double worst = 0;
   for (int n = 0; n < 5; ++n) {
     const RandomState r = random_state(rng);
     const MjState s = mujoco_efforts(mj, r.x, r.xd, r.xdd, r.F);
@@ -484,7 +498,9 @@ TEST(MujocoDynamics, TaskInertiaEqualsProjectedMujocoMassMatrix) {
       }
     const Mat5 Mx_pkm = task_inertia(pm, inverse_kinematics_checked(pm, r.x));
     EXPECT_TRUE(test::near_rel(Mx, Mx_pkm, 1e-9, 1e-12 * Mx_pkm.norm()));
+    worst = std::max(worst, (Mx - Mx_pkm).cwiseAbs().maxCoeff() / Mx_pkm.cwiseAbs().maxCoeff());
   }
+  std::cout << "[mujoco] task inertia: worst |G^T M G - M_x| / max|M_x| " << worst << "\n";
 }
 
 TEST(MujocoDynamics, ModifiedMachineWithDriveInertiaAgreesWithPkm) {
