@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 mkdir -p out
-for study in seed000; do
+for study in seed000 seed001; do
   build/bin/pkm reproduce "$study" --out "out/$study"
 done
 echo "main job done: see out/*/report.md"
