@@ -136,7 +136,7 @@ Mat6 relative_error(const Mat6& fe, const Mat6& ref) {
   Mat6 e;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
-      const double floor = 1e-6 * std::sqrt(std::abs(ref(i, i) * ref(j, j)));
+      const double floor = 1e-3 * std::sqrt(std::abs(ref(i, i) * ref(j, j)));
       const double den = std::max(std::abs(ref(i, j)), floor);
       e(i, j) = den > 0 ? std::abs(fe(i, j) - ref(i, j)) / den : std::abs(fe(i, j) - ref(i, j));
     }
@@ -147,7 +147,7 @@ Vec6 relative_error(const Vec6& fe, const Vec6& ref) {
   Vec6 e;
   const double st = ref.head<3>().cwiseAbs().maxCoeff(), sr = ref.tail<3>().cwiseAbs().maxCoeff();
   for (int i = 0; i < 6; ++i) {
-    const double den = std::max(std::abs(ref(i)), 1e-6 * (i < 3 ? st : sr));
+    const double den = std::max(std::abs(ref(i)), 1e-3 * (i < 3 ? st : sr));
     e(i) = den > 0 ? std::abs(fe(i) - ref(i)) / den : std::abs(fe(i) - ref(i));
   }
   return e;

@@ -89,7 +89,9 @@ TEST(FeBeam, Seed000Table3CasesAgreeWithAnalyticModel) {
     // and therefore Table 3's theory row (cases 1, 2 to the printed digits; case 3 within 0.2 %)
     const Vec6 theory = test::matrix_from_json<Vec6>(c.at("theory"));
     for (int k = 0; k < 6; ++k)
-      if (theory(k) != 0) EXPECT_NEAR(r.fe.D_o(k), theory(k), 2e-3 * std::abs(theory(k))) << "case " << c.at("case") << " k " << k;
+      if (theory(k) != 0) {
+        EXPECT_NEAR(r.fe.D_o(k), theory(k), 2e-3 * std::abs(theory(k))) << "case " << c.at("case") << " k " << k;
+      }
   }
 }
 

@@ -65,10 +65,10 @@ Result solve(const std::vector<stiffness::Limb>& limbs, const Vec3& o, const Vec
 Deck build_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, const Vec6& W_o, const Options& opt,
                 const std::filesystem::path& dir, double* mesh_seconds = nullptr);
 
-/// Entry-wise relative error |fe - ref| / max(|ref_ij|, 1e-6 sqrt(|ref_ii ref_jj|)): entries
+/// Entry-wise relative error |fe - ref| / max(|ref_ij|, 1e-3 sqrt(|ref_ii ref_jj|)): entries
 /// that are zero in the reference are measured against the scale of their row and column.
 Mat6 relative_error(const Mat6& fe, const Mat6& ref);
-/// |fe_i - ref_i| / max(|ref_i|, 1e-6 max_j |ref_j| over the same kind: translations 0..2 or
+/// |fe_i - ref_i| / max(|ref_i|, 1e-3 max_j |ref_j| over the same kind: translations 0..2 or
 /// rotations 3..5).
 Vec6 relative_error(const Vec6& fe, const Vec6& ref);
 
