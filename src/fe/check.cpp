@@ -65,7 +65,6 @@ void require_symmetric_positive(const Mat6& C) {
   double worst = 0;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) worst = std::max(worst, std::abs(A(i, j)) / std::sqrt(std::abs(C(i, i) * C(j, j))));
-  const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (C + C.transpose()));
   const Vec6 D = C.diagonal().cwiseAbs().cwiseSqrt().cwiseInverse();
   const Mat6 Cs = D.asDiagonal() * (0.5 * (C + C.transpose())) * D.asDiagonal();
   const double min_eig = Eigen::SelfAdjointEigenSolver<Mat6>(Cs).eigenvalues().minCoeff();
@@ -74,7 +73,6 @@ void require_symmetric_positive(const Mat6& C) {
                                    "scaled eigenvalue {:.3g}): a load or constraint was lost in the solve; the result "
                                    "is discarded",
                                    worst, min_eig));
-  (void)eig;
 }
 }  // namespace
 

@@ -218,3 +218,22 @@ TEST(FeBeam, ReadsFortranThreeDigitExponents) {
   EXPECT_DOUBLE_EQ(u[0].at(5, 2), -2.5e-101);
   EXPECT_DOUBLE_EQ(u[0].at(5, 3), 3.0);
 }
+
+// The pitfall of the fe-calculix note: round-off coefficients never reach ccx.
+TEST(FeDeck, EquationsDropRoundOffCoefficientsAndMergeTerms) {
+  fe::Deck d;
+  for (int i = 0; i < 3; ++i) d.add_node(Vec3::Zero());
+  d.add_equation({{1, 1, 1.0}, {2, 1, -1.0}, {3, 2, 250.0}, {3, 3, 2.5e-12}, {2, 1, -0.5}});
+  ASSERT_EQ(d.equations.size(), 1u);
+  const auto& t = d.equations[0].terms;
+  ASSERT_EQ(t.size(), 3u);  // the 2.5e-12 lever arm (1e-14 of 250) is gone, u(2,1) merged
+  EXPECT_DOUBLE_EQ(t[1].coef, -1.5);
+  EXPECT_DOUBLE_EQ(t[2].coef, 250.0);
+  d.add_equation({{2, 2, 1.0}, {3, 1, 1e-13}});  // left with one term: a fixed DOF
+  ASSERT_EQ(d.fixed.size(), 1u);
+  EXPECT_EQ(d.fixed[0], std::make_pair(2, 2));
+  const std::string inp = fe::to_inp(d);
+  EXPECT_EQ(inp.find("e-12"), std::string::npos);
+  EXPECT_EQ(inp.find("e-13"), std::string::npos);
+  EXPECT_THROW(d.add_equation({{1, 2, 2.0}}), InvalidInput);  // dependent coefficient must be 1
+}
