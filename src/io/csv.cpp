@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <vector>
 
 namespace pkm::io {
@@ -9,6 +10,10 @@ namespace pkm::io {
 std::string map_csv(const workspace::Map2D& map, const std::string& outer_name, const std::string& inner_name,
                     const std::string& value_name, double coord_scale) {
   const std::size_t nr = map.outer.size(), nc = map.inner.size();
+  // the coordinates repeat along rows and columns: format each once
+  std::vector<std::string> xs(nr), ys(nc);
+  for (std::size_t i = 0; i < nr; ++i) xs[i] = fmt::format("{:.10g},", map.outer[i] * coord_scale);
+  for (std::size_t j = 0; j < nc; ++j) ys[j] = fmt::format("{:.10g},", map.inner[j] * coord_scale);
   std::vector<std::string> rows(nr);
   const long n = static_cast<long>(nr);
 #pragma omp parallel for schedule(dynamic, 8)
@@ -16,14 +21,19 @@ std::string map_csv(const workspace::Map2D& map, const std::string& outer_name, 
     const auto i = static_cast<std::size_t>(ii);
     fmt::memory_buffer b;
     b.reserve(nc * 40);
-    const double x = map.outer[i] * coord_scale;
+    const std::string& x = xs[i];
     for (std::size_t j = 0; j < nc; ++j) {
       const std::size_t k = i * nc + j;
-      const double y = map.inner[j] * coord_scale;
-      if (map.status[k] == PoseStatus::ok)
-        fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},{:.10g},ok\n", x, y, map.value[k]);
-      else
-        fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},,{}\n", x, y, to_string(map.status[k]));
+      b.append(x.data(), x.data() + x.size());
+      b.append(ys[j].data(), ys[j].data() + ys[j].size());
+      if (map.status[k] == PoseStatus::ok) {
+        fmt::format_to(std::back_inserter(b), "{:.10g},ok\n", map.value[k]);
+      } else {
+        const char* st = to_string(map.status[k]);
+        b.push_back(',');
+        b.append(st, st + std::strlen(st));
+        b.push_back('\n');
+      }
     }
     rows[i].assign(b.data(), b.size());
   }
