@@ -237,3 +237,32 @@ TEST(FeDeck, EquationsDropRoundOffCoefficientsAndMergeTerms) {
   EXPECT_EQ(inp.find("e-13"), std::string::npos);
   EXPECT_THROW(d.add_equation({{1, 2, 2.0}}), InvalidInput);  // dependent coefficient must be 1
 }
+
+// Limbs of several segments: the gaps between segments and to the joints are rigid in both
+// models; a spherical joint at the base, a revolute joint at the tip, and a second limb.
+TEST(FeBeam, MultiSegmentLimbsWithRigidGapsAndJoints) {
+  const auto s = beam::Section::solid_circle(40.0, 0.9);
+  auto make = [&](const Vec3& base, const Vec3& tip, const std::string& name) {
+    stiffness::Limb L;
+    L.name = name;
+    beam::Segment a, b;
+    a.p0 = base + Vec3(0, 0, 5);  // 5 mm rigid offset from the joint centre
+    a.p1 = 0.5 * (base + tip);
+    b.p0 = a.p1 + Vec3(3, -2, 1);  // rigid gap between the segments
+    b.p1 = tip - Vec3(0, 4, 0);
+    a.section = b.section = s;
+    a.material = b.material = {210000.0, 80000.0};
+    L.segments = {a, b};
+    L.base_joint = {"U", base, {Vec3::UnitX(), Vec3::UnitY()}};
+    L.tip_joint = {"none", tip, {}};
+    L.W_O = stiffness::basis_from_joints(L);
+    return L;
+  };
+  std::vector<stiffness::Limb> limbs = {make({0, 0, 0}, {100, 50, 400}, "a"), make({300, 0, 0}, {200, 60, 420}, "b"),
+                                        make({150, 250, 0}, {160, 120, 410}, "c")};
+  const Vec3 o(150, 70, 420);
+  const Vec6 W = (Vec6() << 2, -1, 3, 500, -200, 100).finished();
+  const auto c = fe::compare(limbs, o, W, {}, work_dir("multiseg"));
+  EXPECT_LT(c.max_C_rel, 1e-4);
+  EXPECT_LT(c.max_D_rel, 1e-4);
+}
