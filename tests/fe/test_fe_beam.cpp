@@ -9,6 +9,7 @@
 #include "pkm/core/error.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/fe/check.hpp"
+#include "pkm/fe/seed000.hpp"
 #include "pkm/machines/upr_pru/limbs.hpp"
 #include "support/near.hpp"
 #include "support/reference.hpp"
@@ -265,4 +266,19 @@ TEST(FeBeam, MultiSegmentLimbsWithRigidGapsAndJoints) {
   const auto c = fe::compare(limbs, o, W, {}, work_dir("multiseg"));
   EXPECT_LT(c.max_C_rel, 1e-4);
   EXPECT_LT(c.max_D_rel, 1e-4);
+}
+
+TEST(FeBeam, Seed000StudyRowsForTable3) {
+  const auto ref = test::load_reference("seed000_2upr_pru.json");
+  const auto rows = fe::seed000_table3_rows(machines::upr_pru::Model::table1(), work_dir("study"), false);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.model, "beam");
+    const Vec6 theory = test::matrix_from_json<Vec6>(ref.at("cases").at(r.case_id - 1).at("theory"));
+    for (int k = 0; k < 6; ++k)
+      if (theory(k) != 0) {
+        EXPECT_NEAR(r.D_fe(k), theory(k), 2e-3 * std::abs(theory(k))) << "case " << r.case_id;
+      }
+    EXPECT_LT(r.max_C_rel, 1e-3);
+  }
 }
