@@ -1,10 +1,27 @@
 #include "pkm/workspace/vsi_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pkm/machines/upr_pru/vsi_kernel.hpp"
 
 namespace pkm::workspace {
+
+namespace {
+// Row data of the symmetric-grid path: the row constants and UPR limb 1 at every column.
+struct MirroredRow {
+  machines::upr_pru::VsiRow row;
+  std::vector<Mat6> K1;
+  std::vector<char> ok1;
+};
+
+bool symmetric_about_zero(const std::vector<double>& g) {
+  const std::size_t n = g.size();
+  for (std::size_t j = 0; j < n; ++j)
+    if (std::abs(g[j] + g[n - 1 - j]) > 1e-12 * (1.0 + std::abs(g[j]))) return false;
+  return true;
+}
+}  // namespace
 
 Map2D vsi_map(const machines::upr_pru::Model& m, const Vec6& W_o, double z, const std::vector<double>& beta,
               const std::vector<double>& gamma, const Progress& progress) {
@@ -14,10 +31,37 @@ Map2D vsi_map(const machines::upr_pru::Model& m, const Vec6& W_o, double z, cons
   map.outer = beta;
   map.inner = gamma;
   const VsiKernel kernel(m, W_o);
-  std::vector<double> cg(gamma.size()), sg(gamma.size());  // per-column constants
-  for (std::size_t j = 0; j < gamma.size(); ++j) {
+  const std::size_t nc = gamma.size();
+  std::vector<double> cg(nc), sg(nc);  // per-column constants
+  for (std::size_t j = 0; j < nc; ++j) {
     cg[j] = std::cos(gamma[j]);
     sg[j] = std::sin(gamma[j]);
+  }
+  const bool reachable_gamma = std::all_of(gamma.begin(), gamma.end(), [](double g) { return std::abs(g) < 0.5 * M_PI; });
+  if (symmetric_about_zero(gamma) && reachable_gamma) {
+    // limb 2 at gamma_j is limb 1 at gamma_{n-1-j} mirrored: one UPR limb per pose
+    sweep_rows<MirroredRow>(
+        map,
+        [&](double b, MirroredRow& r) {
+          kernel.prepare_row(b, z, r.row);
+          r.K1.resize(nc);
+          r.ok1.resize(nc);
+          if (r.row.status != PoseStatus::ok) return;
+          for (std::size_t j = 0; j < nc; ++j) {
+            r.K1[j].setZero();
+            r.ok1[j] = kernel.add_upr_limb_lower(r.row, cg[j], sg[j], 0, r.K1[j]);
+          }
+        },
+        [&](const MirroredRow& r, std::size_t j, double& kappa) {
+          if (r.row.status != PoseStatus::ok) return r.row.status;
+          if (!r.ok1[j] || !r.ok1[nc - 1 - j]) return PoseStatus::singular;
+          Mat6 K2 = r.K1[nc - 1 - j];
+          machines::upr_pru::mirror_y_lower(K2);
+          const Mat6 K = r.row.K_pru + r.K1[j] + K2;
+          return stiffness::vsi_from_lower(K, r.row.W_O, kappa);
+        },
+        progress);
+    return map;
   }
   sweep_rows<VsiRow>(
       map, [&](double b, VsiRow& row) { kernel.prepare_row(b, z, row); },

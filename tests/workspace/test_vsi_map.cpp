@@ -102,3 +102,23 @@ TEST(VsiMap, UnreachablePosesAreMarkedNotNaNValues) {
     EXPECT_EQ(map.status[i * 5] == PoseStatus::ok, reach) << map.outer[i];
   }
 }
+
+// Maps over a gamma grid symmetric about 0 take the mirrored-limb path; an asymmetric grid the
+// direct one. Both equal the general evaluation.
+TEST(VsiMap, MirroredAndDirectPathsAgreeWithGeneralEvaluation) {
+  const auto m = up::Model::table1();
+  Vec6 W;
+  W << 1, -2, 3, 1000, -500, 700;
+  const auto sym = grid(-40, 40, 9);
+  const auto asym = grid(-40, 30, 8);
+  for (const auto* gam : {&sym, &asym}) {
+    const auto map = workspace::vsi_map(m, W, 380, grid(-40, 40, 9), *gam);
+    for (std::size_t i = 0; i < map.outer.size(); ++i)
+      for (std::size_t j = 0; j < map.inner.size(); ++j) {
+        const auto k = up::inverse_kinematics(m, {map.outer[i], map.inner[j], 380});
+        ASSERT_EQ(map.status[i * map.inner.size() + j], k.status);
+        const auto r = stiffness::evaluate(up::limbs(m, k), k.o, W);
+        EXPECT_NEAR(map.value[i * map.inner.size() + j], r.vsi, 1e-9 * r.vsi);
+      }
+  }
+}

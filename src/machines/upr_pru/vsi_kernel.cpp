@@ -65,30 +65,39 @@ PoseStatus VsiKernel::compliance_at_o(const VsiRow& row, double gamma, Mat6& C_o
   return PoseStatus::ok;
 }
 
+bool VsiKernel::add_upr_limb_lower(const VsiRow& row, double cg, double sg, int limb, Mat6& K) const {
+  // R e_y = (sb sg, cg, cb sg): A_1,2 = o +- l1 R e_y
+  const double sign = limb == 0 ? 1.0 : -1.0;
+  const Vec3 A = row.o + (sign * m_.l1) * Vec3(row.sb * sg, cg, row.cb * sg);
+  const Vec3 B(0, sign * m_.l2, 0);
+  const Vec3 d = A - B;
+  const double q = d.norm();
+  const Vec3 e = d / q;
+  Mat6K<3> W;
+  W.col(0) << e, B.cross(e);
+  W.col(1) << row.u, B.cross(row.u);
+  W.col(2) << Vec3::Zero(), row.n;
+  // local frame: y along u (exactly normal to the limb), z along the limb
+  Mat3 F;
+  F << row.u.cross(e), row.u, e;
+  return stiffness::add_limb_stiffness_lower<3>(B, F, beam::cantilever_compliance(q, H_upr_), W, K);
+}
+
 PoseStatus VsiKernel::stiffness_lower(const VsiRow& row, double gamma, double cg, double sg, Mat6& K) const {
   if (row.status != PoseStatus::ok) return row.status;
   if (!(std::abs(gamma) < 0.5 * M_PI)) return PoseStatus::unreachable;
-  // R e_y = (sb sg, cg, cb sg): A_1,2 = o +- l1 R e_y
-  const Vec3 v(row.sb * sg, cg, row.cb * sg);
   K = row.K_pru;
-  for (int i = 0; i < 2; ++i) {
-    const double sign = i == 0 ? 1.0 : -1.0;
-    const Vec3 A = row.o + sign * m_.l1 * v;
-    const Vec3 B(0, sign * m_.l2, 0);
-    const Vec3 d = A - B;
-    const double q = d.norm();
-    const Vec3 e = d / q;
-    Mat6K<3> W;
-    W.col(0) << e, B.cross(e);
-    W.col(1) << row.u, B.cross(row.u);
-    W.col(2) << Vec3::Zero(), row.n;
-    // local frame: y along u (exactly normal to the limb), z along the limb
-    Mat3 F;
-    F << row.u.cross(e), row.u, e;
-    if (!stiffness::add_limb_stiffness_lower<3>(B, F, beam::cantilever_compliance(q, H_upr_), W, K))
-      return PoseStatus::singular;
-  }
+  for (int i = 0; i < 2; ++i)
+    if (!add_upr_limb_lower(row, cg, sg, i, K)) return PoseStatus::singular;
   return PoseStatus::ok;
+}
+
+void mirror_y_lower(Mat6& K) {
+  // S K S with S = diag(1, -1, 1, -1, 1, -1): the reflection y -> -y of a wrench [f; m]
+  // (m is a pseudo-vector). Only the lower triangle is used.
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i)
+      if (((i ^ j) & 1) != 0) K(i, j) = -K(i, j);
 }
 
 }  // namespace pkm::machines::upr_pru

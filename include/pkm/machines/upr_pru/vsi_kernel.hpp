@@ -39,6 +39,10 @@ class VsiKernel {
   /// Lower triangle of K_O (about O) at (row.beta, gamma, row.z).
   PoseStatus stiffness_lower(const VsiRow& row, double gamma, double cg, double sg, Mat6& K_O) const;
 
+  /// Adds the K_O contribution (lower triangle) of UPR limb `limb` (0 or 1) at gamma given by
+  /// cos, sin. Returns false if its compliance is not positive definite.
+  bool add_upr_limb_lower(const VsiRow& row, double cg, double sg, int limb, Mat6& K_O) const;
+
   /// Compliance at o (mm/N, 1/N, rad/(N*mm)), as stiffness::evaluate() gives it.
   PoseStatus compliance_at_o(const VsiRow& row, double gamma, Mat6& C_o) const;
 
@@ -48,5 +52,11 @@ class VsiKernel {
   Vec6 H_upr_;
   beam::Cantilever G_pru_;
 };
+
+/// Reflection of a stiffness about O through the plane y = 0 (lower triangle): UPR limb 2 at
+/// gamma is the mirror image of UPR limb 1 at -gamma (A_2(gamma) = mirror of A_1(-gamma),
+/// B_2 = mirror of B_1, the u and n axes lie in y = 0), so maps over a gamma grid symmetric
+/// about 0 evaluate one UPR limb per pose.
+void mirror_y_lower(Mat6& K_O);
 
 }  // namespace pkm::machines::upr_pru
