@@ -1,6 +1,7 @@
 // The seed-000 study: 2-UPR-PRU elastostatic stiffness (Table 3, eq. 23, Figs. 6 and 7).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "command.hpp"
 #include "common.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/fe/seed000.hpp"
 #include "pkm/io/json.hpp"
 #include "pkm/machines/upr_pru/limbs.hpp"
 #include "pkm/machines/upr_pru/seed000.hpp"
@@ -63,7 +65,6 @@ std::string vec_row(const Vec6& v) {
 
 void run_seed000(const std::string& out_dir, const std::vector<std::string>& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  (void)options;
   io::StagedDir out(out_dir);
   const up::Model model = up::Model::table1();
   nlohmann::json J;
@@ -120,6 +121,37 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
   J["table3"] = jt;
   md += fmt::format("\nWorst relative error against the paper's theory: cases 1-2 {:.4f} %, case 3 {:.4f} %.\n\n",
                     100 * worst12, 100 * worst3);
+
+  // ---- finite-element check (CalculiX), issue 4 ----
+  const bool with_solid = std::find(options.begin(), options.end(), "solid") != options.end();
+  fmt::print(stderr, "seed000: finite-element check of the three cases with CalculiX ({})...\n",
+             with_solid ? "beam and solid models" : "beam model");
+  const auto fe_rows = fe::seed000_table3_rows(model, out.path("fe"), with_solid);
+  md += "## Finite-element check (CalculiX)\n\nThe same three cases solved by `ccx` (`pkm fe-check`): limbs as "
+        "Timoshenko beams (B32R, same section assumptions as the analytic model) or as solid rods meshed with gmsh, "
+        "platforms rigid, every joint a kinematic coupling freeing exactly its rotations. Decks, meshes and solver "
+        "output are in `fe/`. Relative differences are against the pkm analytic model.\n\n";
+  md += "| case | FE model | dx (mm) | dy (mm) | dz (mm) | rx (rad) | ry (rad) | rz (rad) | worst D vs analytic | worst C "
+        "entry vs analytic | nodes | solver (s) | constraint residual |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json jfe = nlohmann::json::array();
+  for (const auto& r : fe_rows) {
+    md += fmt::format("| {} | {}{} | {:.3f} % | {:.3f} % | {} | {:.2f} | {:.1e} |\n", r.case_id, r.model, vec_row(r.D_fe),
+                      100 * r.D_rel.cwiseAbs().maxCoeff(), 100 * r.max_C_rel, r.nodes, r.solver_seconds,
+                      r.constraint_residual);
+    jfe.push_back({{"case", r.case_id},
+                   {"model", r.model},
+                   {"deformation_fe", io::to_json_vector(r.D_fe)},
+                   {"deformation_analytic", io::to_json_vector(r.D_analytic)},
+                   {"rel_error_deformation", io::to_json_vector(r.D_rel)},
+                   {"compliance_fe", io::to_json(r.C_fe)},
+                   {"max_rel_error_compliance", r.max_C_rel},
+                   {"nodes", r.nodes},
+                   {"elements", r.elements},
+                   {"solver_seconds", r.solver_seconds},
+                   {"constraint_residual", r.constraint_residual}});
+  }
+  md += with_solid ? "\n" : "\nThe solid model runs with `pkm reproduce seed000 --solid` (minutes).\n\n";
+  J["finite_element"] = jfe;
 
   // ---- eq. 23 ----
   const auto c3 = up::seed000::cases()[2];
