@@ -71,7 +71,8 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   set_viridis();
   pladv(0);
   plschr(0, 0.9);
-  const double left = 0.075, right = 0.86, gap = 0.05;
+  // margins in pixels, so one panel and many look alike
+  const double left = 90.0 / w, right = 1.0 - 150.0 / w, gap = 70.0 / w;
   const double pw = (right - left - gap * (n - 1)) / n;
   for (int ip = 0; ip < n; ++ip) {
     const auto& p = panels[static_cast<std::size_t>(ip)];
@@ -117,7 +118,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     pllab(style.x_label.c_str(), ip == 0 ? style.y_label.c_str() : "", p.title.c_str());
   }
   // colour bar beside the last panel
-  plvpor(right + 0.025, right + 0.045, 0.17, 0.88);
+  plvpor(right + 25.0 / w, right + 45.0 / w, 0.17, 0.88);
   plwind(0, 1, lo, hi);
   const int steps = 128;
   for (int k = 0; k < steps; ++k) {
@@ -132,8 +133,9 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plmtex("r", 4.2, 0.5, 0.5, (style.log_scale ? "log#d10#u " + style.value_label : style.value_label).c_str());
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
-  plschr(0, 0.75);
-  plptex(0.99, 0.02, 1, 0, 1.0, "light grey: pose unreachable;  black: singular");
+  plschr(0, 0.65);
+  plptex(right + 75.0 / w, 0.09, 1, 0, 0.5, "grey: unreachable");
+  plptex(right + 75.0 / w, 0.04, 1, 0, 0.5, "black: singular");
 }
 
 }  // namespace pkm::plot
