@@ -27,15 +27,6 @@ struct Options {
   bool json = false;
 };
 
-void print_matrix(const char* title, const Mat6& M) {
-  fmt::print("{}\n", title);
-  for (int i = 0; i < 6; ++i) {
-    fmt::print("  ");
-    for (int j = 0; j < 6; ++j) fmt::print("{:>13}", fmt_num(M(i, j)));
-    fmt::print("\n");
-  }
-}
-
 nlohmann::json side(const Mat6& C, const Vec6& D) {
   return {{"compliance", io::to_json(C)}, {"deformation", io::to_json_vector(D)}};
 }

@@ -23,15 +23,6 @@ struct Options {
   bool json = false;
 };
 
-void print_matrix(const char* title, const Mat6& M) {
-  fmt::print("{}\n", title);
-  for (int i = 0; i < 6; ++i) {
-    fmt::print("  ");
-    for (int j = 0; j < 6; ++j) fmt::print("{:>13}", fmt_num(M(i, j)));
-    fmt::print("\n");
-  }
-}
-
 void run(const Options& o) {
   const auto model = io::resolve_upr_pru(o.machine);
   machines::upr_pru::Pose pose{require_finite("--beta", o.beta) * units::deg,

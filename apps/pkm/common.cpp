@@ -75,6 +75,15 @@ double require_finite(const std::string& flag, double v) {
 
 bool stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
 
+void print_matrix(const char* title, const Mat6& M) {
+  fmt::print("{}\n", title);
+  for (int i = 0; i < 6; ++i) {
+    fmt::print("  ");
+    for (int j = 0; j < 6; ++j) fmt::print("{:>13}", fmt_num(M(i, j)));
+    fmt::print("\n");
+  }
+}
+
 std::string fmt_num(double v) {
   if (v == 0) return "0";
   const double a = std::abs(v);

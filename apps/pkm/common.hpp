@@ -24,6 +24,9 @@ double require_finite(const std::string& flag, double v);
 /// True when stderr is a terminal (progress bars).
 bool stderr_is_tty();
 
+/// Prints a titled 6x6 matrix on stdout, one row a line (fmt_num entries).
+void print_matrix(const char* title, const Mat6& M);
+
 /// Formats a number for tables: 5 significant digits, scientific when small or large.
 std::string fmt_num(double v);
 
