@@ -59,7 +59,8 @@ CcxRun run_ccx(const fs::path& dir, const std::string& job, const CcxOptions& op
   CcxRun run;
   run.executable = find_ccx(opt);
   if (!fs::exists(dir / (job + ".inp"))) throw ToolError(3, fmt::format("no deck {} to solve", (dir / (job + ".inp")).string()));
-  const fs::path log_path = dir / (job + ".log");
+  // absolute: the child changes into `dir` before it opens the log
+  const fs::path log_path = fs::absolute(dir / (job + ".log"));
   int threads = opt.threads;
   if (threads <= 0) {
     const char* env = std::getenv("OMP_NUM_THREADS");
