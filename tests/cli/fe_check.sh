@@ -50,4 +50,8 @@ chmod +x "$T/crash_ccx"
 expect 3 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx "$T/crash_ccx" --out "$T/crash"
 grep -q "gave up" "$T/err" || fail "message does not quote ccx's error"
 [ ! -e "$T/crash" ] || fail "partial output left after a failed solve"
+# a relative --out: ccx's own output goes to its log file, not to the terminal
+(cd "$T" && "$PKM" fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rel > rel.out 2>&1) || fail "relative --out failed"
+grep -q "CalculiX" "$T/rel.out" && fail "ccx output leaked to the terminal with a relative --out"
+grep -q "CalculiX" "$T/rel/pkm_fe.log" || fail "ccx log missing with a relative --out"
 echo "ok"
