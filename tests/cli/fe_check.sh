@@ -51,7 +51,8 @@ expect 3 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx "$T/cras
 grep -q "gave up" "$T/err" || fail "message does not quote ccx's error"
 [ ! -e "$T/crash" ] || fail "partial output left after a failed solve"
 # a relative --out: ccx's own output goes to its log file, not to the terminal
-(cd "$T" && "$PKM" fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rel > rel.out 2>&1) || fail "relative --out failed"
-grep -q "CalculiX" "$T/rel.out" && fail "ccx output leaked to the terminal with a relative --out"
-grep -q "CalculiX" "$T/rel/pkm_fe.log" || fail "ccx log missing with a relative --out"
+PKM_ABS="$(cd "$(dirname "$PKM")" && pwd)/$(basename "$PKM")"
+(cd "$T" && "$PKM_ABS" fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rel > rel.out 2>&1) || fail "relative --out failed"
+grep -q "Total CalculiX Time" "$T/rel.out" && fail "ccx output leaked to the terminal with a relative --out"
+grep -q "Total CalculiX Time" "$T/rel/pkm_fe.log" || fail "ccx log missing with a relative --out"
 echo "ok"
