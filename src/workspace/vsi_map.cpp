@@ -39,6 +39,7 @@ Map2D vsi_map(const machines::upr_pru::Model& m, const Vec6& W_o, double z, cons
   }
   const bool reachable_gamma = std::all_of(gamma.begin(), gamma.end(), [](double g) { return std::abs(g) < 0.5 * M_PI; });
   if (symmetric_about_zero(gamma) && reachable_gamma) {
+    const Mat6& signs = machines::upr_pru::mirror_y_signs();
     // limb 2 at gamma_j is limb 1 at gamma_{n-1-j} mirrored: one UPR limb per pose
     sweep_rows<MirroredRow>(
         map,
@@ -55,9 +56,7 @@ Map2D vsi_map(const machines::upr_pru::Model& m, const Vec6& W_o, double z, cons
         [&](const MirroredRow& r, std::size_t j, double& kappa) {
           if (r.row.status != PoseStatus::ok) return r.row.status;
           if (!r.ok1[j] || !r.ok1[nc - 1 - j]) return PoseStatus::singular;
-          Mat6 K2 = r.K1[nc - 1 - j];
-          machines::upr_pru::mirror_y_lower(K2);
-          const Mat6 K = r.row.K_pru + r.K1[j] + K2;
+          const Mat6 K = r.row.K_pru + r.K1[j] + r.K1[nc - 1 - j].cwiseProduct(signs);
           return stiffness::vsi_from_lower(K, r.row.W_O, kappa);
         },
         progress);

@@ -92,12 +92,15 @@ PoseStatus VsiKernel::stiffness_lower(const VsiRow& row, double gamma, double cg
   return PoseStatus::ok;
 }
 
-void mirror_y_lower(Mat6& K) {
+const Mat6& mirror_y_signs() {
   // S K S with S = diag(1, -1, 1, -1, 1, -1): the reflection y -> -y of a wrench [f; m]
-  // (m is a pseudo-vector). Only the lower triangle is used.
-  for (int j = 0; j < 6; ++j)
-    for (int i = j; i < 6; ++i)
-      if (((i ^ j) & 1) != 0) K(i, j) = -K(i, j);
+  // (m is a pseudo-vector), i.e. entry (i, j) times s_i s_j.
+  static const Mat6 signs = [] {
+    Vec6 s;
+    s << 1, -1, 1, -1, 1, -1;
+    return Mat6(s * s.transpose());
+  }();
+  return signs;
 }
 
 }  // namespace pkm::machines::upr_pru

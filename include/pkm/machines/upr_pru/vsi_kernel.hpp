@@ -56,7 +56,7 @@ class VsiKernel {
 /// Reflection of a stiffness about O through the plane y = 0 (lower triangle): UPR limb 2 at
 /// gamma is the mirror image of UPR limb 1 at -gamma (A_2(gamma) = mirror of A_1(-gamma),
 /// B_2 = mirror of B_1, the u and n axes lie in y = 0), so maps over a gamma grid symmetric
-/// about 0 evaluate one UPR limb per pose.
-void mirror_y_lower(Mat6& K_O);
+/// about 0 evaluate one UPR limb per pose. The mirrored stiffness is K.cwiseProduct(signs).
+const Mat6& mirror_y_signs();
 
 }  // namespace pkm::machines::upr_pru
