@@ -100,12 +100,7 @@ machines::ptt3_2r::Model load_ptt3_2r(const std::string& path) {
     m.rotor_inertia_C = nonneg(d, "drives", "rotor_inertia_C", "kg m^2", 0, true) * units::kg_m2;
     m.rotor_inertia_A = nonneg(d, "drives", "rotor_inertia_A", "kg m^2", 0, true) * units::kg_m2;
   }
-  r.finish();
-  try {
-    m.validate();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(fmt::format("{}: {}", path, e.what()));
-  }
+  r.finish_and_validate(m);
   return m;
 }
 

@@ -44,12 +44,7 @@ machines::upr_pru::Model load_upr_pru(const std::string& path) {
       m.pru_material = mat;
     }
   }
-  r.finish();
-  try {
-    m.validate();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(fmt::format("{}: {}", path, e.what()));
-  }
+  r.finish_and_validate(m);
   return m;
 }
 

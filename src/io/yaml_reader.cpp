@@ -47,7 +47,7 @@ double YamlReader::number(const YAML::Node& node, const std::string& where, cons
   if (!std::isfinite(v))
     problem(c, fmt::format("'{}' must be finite, got {}", name, c.Scalar()));
   else if (positive && !(v > 0))
-    problem(c, fmt::format("'{}' must be positive (a physical {}), got {} {}", name, unit, v, unit));
+    problem(c, fmt::format("'{}' must be positive, got {} {}", name, v, unit));
   return v;
 }
 

@@ -43,6 +43,17 @@ class YamlReader {
   /// Throws InvalidInput listing every recorded problem, if any.
   void finish() const;
 
+  /// finish(), then the model's own validate(), its message prefixed with the file name.
+  template <class Model>
+  void finish_and_validate(const Model& m) const {
+    finish();
+    try {
+      m.validate();
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(fmt::format("{}: {}", path_, e.what()));
+    }
+  }
+
  private:
   std::string place(const YAML::Node& node) const;
   std::string path_;
