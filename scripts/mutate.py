@@ -49,8 +49,12 @@ CORE = ["src/spatial/screw.cpp", "include/pkm/spatial/screw.hpp",
         "include/pkm/workspace/map.hpp"]
 # (program, gtest filter): the test programs that cover the core, fastest first (a mutant stops
 # at its first failing program). The minutes-long solid FE tests are left out.
-TESTS = [("test_io", "*"), ("test_upr_pru", "*"), ("test_ptt3_2r", "*"), ("test_machines", "*"),
-         ("test_mechanism", "*"), ("test_fe", "-FeSolid*")]
+TESTS = [("test_io", "*"), ("test_upr_pru", "*"), ("test_ptt3_2r", "*"), ("test_mujoco", "*"),
+         ("test_machines", "*"), ("test_mechanism", "*"), ("test_stiffness", "*"), ("test_beam", "*"),
+         ("test_spatial", "*"), ("test_machining", "*"), ("test_fe", "-FeSolid*")]
+# A mutant that survives these is then run through the whole CTest suite (the CLI tests, the
+# fuzz corpus, the install test: everything but the solid FE tests and the sanitizer-only ones).
+CTEST_EXCLUDE = "FeSolid|install\\.find_package"
 FLIP = {"+": "-", "-": "+", "*": "/", "/": "*"}
 # a binary operator with spaces around it (the house format), not in ++, --, ->, //, /*, */
 OP = re.compile(r"(?<=[\w\)\]]) ([+\-*/]) (?=[\w\(\-\.])")
@@ -176,10 +180,10 @@ def main():
     if not os.path.exists(os.path.join(BUILD, "CMakeCache.txt")):
         launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
         subprocess.run(["cmake", "-S", ".", "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                        "-DPKM_BUILD_BENCH=OFF", "-DPKM_WITH_MUJOCO=OFF"] + launcher,
+                        "-DPKM_BUILD_BENCH=OFF"] + launcher,
                        cwd=TREE, check=True, capture_output=True)
     os.environ.setdefault("CCACHE_BASEDIR", ROOT)
-    targets = [t for t, _ in TESTS]
+    targets = [t for t, _ in TESTS] + ["all"]
     t_start = time.time()
 
     schem = {} if a.text else dict(ids)
@@ -229,6 +233,20 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for s, outcome, secs in pool.map(one, sorted(schem, key=lambda s: ids[s])):
             record(s, outcome, secs, "schemata")
+
+    def whole_suite(k):
+        env = dict(os.environ, PKM_MUTANT=str(k), OMP_NUM_THREADS="1")
+        rc, out = run(["ctest", "--test-dir", BUILD, "-E", CTEST_EXCLUDE, "-j", "2", "--timeout", "600"],
+                      3600, env)
+        if rc == 0:
+            return "survived"
+        failed = re.findall(r"\d+ - (\S+) \(", out)
+        return "killed by ctest " + (failed[0] if failed else "(see ctest)")
+
+    for s in [s for s in schem if results[s][0] == "survived"]:
+        t0 = time.time()
+        outcome = whole_suite(ids[s])
+        record(s, outcome, time.time() - t0 + results[s][1], "schemata, whole suite")
 
     def text_mutant(s):
         t0 = time.time()

@@ -14,6 +14,7 @@ Mat3 Segment::local_frame() const {
     x = z.unitOrthogonal();
   }
   x.normalize();
+  x = (x - x.dot(z) * z).normalized();  // once more: a hint near the axis leaves x.z ~ 1e-16 / offset
   Mat3 F;
   F << x, z.cross(x), z;
   return F;

@@ -61,6 +61,13 @@ TEST(Closure, UnreachablePoseIsReportedNamingTaskAndLimb) {
   EXPECT_EQ(mech::close_loops(m, {0.0, 0.0, 600.0}, d), PoseStatus::unreachable);
   EXPECT_NE(d.message.find("z = 600 mm"), std::string::npos) << d.message;
   EXPECT_NE(d.message.find("PRU"), std::string::npos) << d.message;
+  // the continuation from z = 400 got as far as the link reaches (z = 550 is 75 % of the way to
+  // 600), and the message says so
+  const auto at = d.message.find("from the start ");
+  ASSERT_NE(at, std::string::npos) << d.message;
+  const double percent = std::strtod(d.message.c_str() + at + 15, nullptr);
+  EXPECT_GT(percent, 60.0) << d.message;
+  EXPECT_LE(percent, 75.0) << d.message;
   EXPECT_TRUE(all_finite(d));
   // the configuration is the start one (home), still a valid warm start
   EXPECT_NEAR(d.pose(2), 400.0, 1e-12);

@@ -165,10 +165,13 @@ TEST(Ptt3Kinematics, LinkAngularVelocityMatchesRotationDerivativeAndHasSpin) {
 TEST(Ptt3Kinematics, UnreachablePoseIsReportedNotNaN) {
   const Model m = Model::defaults();
   Vec5 x;
-  x << 800, 0, 500, 0, 0;
+  x << 800, 0, 500, 10 * units::deg, -5 * units::deg;
   const Kinematics k = inverse_kinematics(m, x);
   EXPECT_EQ(k.status, PoseStatus::unreachable);
-  EXPECT_NE(k.message.find("cannot reach"), std::string::npos) << k.message;
+  // leg 1 (saddle at azimuth 0, on the +x side) is the one out of reach; the pose in file units
+  EXPECT_NE(k.message.find("leg 1 cannot reach"), std::string::npos) << k.message;
+  EXPECT_NE(k.message.find("R_eff u_1"), std::string::npos) << k.message;
+  EXPECT_NE(k.message.find("th1 = 10 deg, th2 = -5 deg"), std::string::npos) << k.message;
   try {
     inverse_kinematics_checked(m, x);
     FAIL() << "expected PoseError";
@@ -189,7 +192,14 @@ TEST(Ptt3Kinematics, HookeLimitAndStrokeAreChecked) {
   x << 240, 0, 500, 0, 0;
   Kinematics k = inverse_kinematics(m, x);
   EXPECT_EQ(k.status, PoseStatus::unreachable);
-  EXPECT_NE(k.message.find("Hooke joint limit"), std::string::npos) << k.message;
+  EXPECT_NE(k.message.find("Hooke joint limit: leg 1 bends "), std::string::npos) << k.message;
+  EXPECT_NE(k.message.find(" deg > limit 30 deg at p = (240, 0, 500) mm"), std::string::npos) << k.message;
+  // the bend named is leg 1's, in degrees, beyond the limit
+  const auto at = k.message.find("bends ");
+  ASSERT_NE(at, std::string::npos);
+  const double bend = std::strtod(k.message.c_str() + at + 6, nullptr);
+  EXPECT_GT(bend, 30.0) << k.message;
+  EXPECT_LT(bend, 90.0) << k.message;
   m = Model::defaults();
   m.has_stroke = true;
   m.stroke_min = 0;
@@ -220,6 +230,37 @@ TEST(Ptt3Kinematics, ValidateListsEveryProblem) {
   m.saddle_offset = 0;
   m.platform_radius = 100;  // R_eff = 714 > L: cannot be assembled (the paper's literal Table 1 problem)
   EXPECT_THROW(m.validate(), InvalidInput);
+}
+
+TEST(Ptt3Kinematics, ValidateScrewAnglesAndPrincipalMoments) {
+  auto problems = [](const Model& m) -> std::string {
+    try {
+      m.validate();
+      return "";
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+  };
+  Model m = Model::defaults();
+  m.screw_angle = {0, 120 * units::deg, 240 * units::deg};  // any three distinct azimuths
+  EXPECT_EQ(problems(m), "");
+  m.screw_angle = {90 * units::deg, 90 * units::deg, 210 * units::deg};
+  EXPECT_NE(problems(m).find("screw angles 1 and 2 coincide"), std::string::npos) << problems(m);
+  m.screw_angle = {30 * units::deg, 270 * units::deg, 390 * units::deg};  // 30 and 390 deg: one place
+  EXPECT_NE(problems(m).find("screw angles 1 and 3 coincide"), std::string::npos) << problems(m);
+  m = Model::defaults();
+  // a thin disc (I_z = I_x + I_y exactly) is a body; a little beyond is not
+  m.h2_inertia = Vec3(1000, 3000, 4000);
+  EXPECT_EQ(problems(m), "");
+  m.h1_inertia = Vec3(4000, 1000, 3000);
+  EXPECT_EQ(problems(m), "");
+  m.h2_inertia = Vec3(1000, 4000, 3000);
+  EXPECT_EQ(problems(m), "");
+  m.h1_inertia = Vec3(1000, 3000, 4000.001);
+  EXPECT_NE(problems(m).find("h1_inertia violates the triangle inequality"), std::string::npos) << problems(m);
+  m = Model::defaults();
+  m.hooke_limit = 200 * units::deg;
+  EXPECT_NE(problems(m).find("hooke_limit must lie in (0, 180) deg, got 200 deg"), std::string::npos) << problems(m);
 }
 
 }  // namespace

@@ -30,6 +30,15 @@ TEST(UprPruKinematics, UnreachablePoseIsReportedNotNaN) {
   EXPECT_EQ(k.status, PoseStatus::unreachable);
   EXPECT_THROW(up::inverse_kinematics_checked(m, {0.7, 0.0, 450}), PoseError);
   EXPECT_THROW(up::inverse_kinematics_checked(m, {std::nan(""), 0.0, 400}), InvalidInput);
+  // the message gives the pose in degrees and the reach it would need: 450 + 172.5 sin(0.7)
+  try {
+    up::inverse_kinematics_checked(m, {0.7, -0.1, 450});
+    FAIL();
+  } catch (const PoseError& e) {
+    const std::string s = e.what();
+    EXPECT_NE(s.find("beta = 40.11 deg, gamma = -5.73 deg, z = 450 mm"), std::string::npos) << s;
+    EXPECT_NE(s.find("|z + l3 sin(beta)| = 561.1 mm < l"), std::string::npos) << s;
+  }
 }
 
 TEST(UprPruModel, ValidateListsEveryProblem) {

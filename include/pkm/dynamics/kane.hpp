@@ -32,20 +32,6 @@ MatN<N> generalized_inertia(const std::array<RigidBody, B>& bodies, const std::a
   return M;
 }
 
-/// M v without forming M: sum Jv^T m (Jv v) + Jw^T I_w (Jw v) (N).
-template <int N, std::size_t B>
-VecN<N> generalized_inertia_times(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion,
-                                  const VecN<N>& v) {
-  VecN<N> F = VecN<N>::Zero();
-  for (std::size_t b = 0; b < B; ++b) {
-    const auto& mo = motion[b];
-    F.noalias() += mo.Jv.transpose() * (bodies[b].mass * (mo.Jv * v));
-    const Mat3 Iw = mo.R * bodies[b].inertia * mo.R.transpose();
-    F.noalias() += mo.Jw.transpose() * (Iw * (mo.Jw * v));
-  }
-  return F;
-}
-
 /// Generalized inertia force F* = sum Jv^T m (Jv u_dot + a_bias) + Jw^T (I (Jw u_dot +
 /// alpha_bias) + w x I w) for speeds u and their rates u_dot (N).
 template <int N, std::size_t B>
@@ -64,25 +50,12 @@ VecN<N> generalized_inertia_force(const std::array<RigidBody, B>& bodies, const 
   return F;
 }
 
-/// Velocity-product part of F*: F*(u, u_dot = 0) (N). F* = M u_dot + this.
-template <int N, std::size_t B>
-VecN<N> generalized_bias_force(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion, const VecN<N>& u) {
-  return generalized_inertia_force(bodies, motion, u, VecN<N>::Zero());
-}
-
 /// Generalized gravity force F_g = sum Jv^T m g, g in mm/s^2 (N).
 template <int N, std::size_t B>
 VecN<N> generalized_gravity_force(const std::array<RigidBody, B>& bodies, const std::array<BodyMotion<N>, B>& motion, const Vec3& g) {
   VecN<N> F = VecN<N>::Zero();
   for (std::size_t b = 0; b < B; ++b) F.noalias() += motion[b].Jv.transpose() * (bodies[b].mass * g);
   return F;
-}
-
-/// Generalized force of a force f (N) applied at a point whose partial velocities are J_point
-/// (3 x N): J_point^T f.
-template <int N>
-VecN<N> generalized_point_force(const Eigen::Matrix<double, 3, N>& J_point, const Vec3& f) {
-  return J_point.transpose() * f;
 }
 
 /// The three Kane sums of one inverse-dynamics evaluation in a single pass over the bodies
