@@ -191,6 +191,20 @@ TEST(Closure, VelocitiesAgreeWithWrenchSystems) {
   std::uniform_real_distribution<double> ang(-30 * units::deg, 30 * units::deg), z(320, 420), zr(260, 380);
   for (int i = 0; i < 8; ++i) check_velocities(test::upr_pru(), {ang(rng), ang(rng), z(rng)}, wc, wa);
   for (int i = 0; i < 8; ++i) check_velocities(test::rps3(), {zr(rng), 0.5 * ang(rng), 0.5 * ang(rng)}, wc, wa);
+  // a 6-CPS: the Stewart platform with each base U replaced by a cylindrical joint about (and
+  // sliding along) the U's first axis; every leg still has six freedoms and passes one force
+  auto cps = test::stewart(test::stewart_geometry());
+  cps.name = "6-CPS";
+  for (auto& l : cps.limbs) l.joints[0].type = mech::JointType::C;
+  std::uniform_real_distribution<double> u(-1, 1);
+  double slide = 0;
+  for (int i = 0; i < 8; ++i) {
+    const std::vector<double> t = {20 * u(rng), 20 * u(rng), 400 + 20 * u(rng), 0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+    check_velocities(cps, t, wc, wa);
+    const auto d = mech::solve_pose(cps, t);
+    for (const auto& q : d.q) slide = std::max(slide, std::abs(q[1]));  // the C's translation
+  }
+  EXPECT_GT(slide, 1.0);  // the slides really move (mm)
   std::printf("velocity check: constraint work %.2e, actuation work %.2e (relative)\n", wc, wa);
   // measured: 2.3e-11 and 6.1e-11 (central differences, h = 1e-5 rad / 1e-3 mm)
   EXPECT_LT(wc, 1e-9);
@@ -253,4 +267,79 @@ TEST(Closure, VsiReportsSingularAndUnclosedPoses) {
   ASSERT_EQ(mech::close_loops(m, {0.0, 0.0, 0.0}, d), PoseStatus::singular);
   EXPECT_EQ(mech::vsi(m, d, Vec6::Ones(), kappa), PoseStatus::singular);
   EXPECT_EQ(kappa, -1);
+}
+
+TEST(Closure, FarPosesCloseInFewIterations) {
+  // from home to poses across the ranges: the continuation takes its full step whenever Newton
+  // converges, and Newton converges quadratically, so a pose costs a handful of iterations. The
+  // bounds sit just above the counts measured (printed); a step limit or a divergence test that
+  // refused good steps would multiply them.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> ang(-35 * units::deg, 35 * units::deg), z(310, 420), u(-1, 1);
+  const auto gs = test::stewart_geometry();
+  const mech::Machine machines[3] = {test::upr_pru(), test::rps3(), test::stewart(gs)};
+  int total[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    const auto& m = machines[k];
+    for (int i = 0; i < 20; ++i) {
+      std::vector<double> t;
+      if (k == 0) t = {ang(rng), ang(rng), z(rng)};
+      else if (k == 2) t = {40 * u(rng), 40 * u(rng), 400 + 40 * u(rng), 0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)};
+      else t = {z(rng) - 40, 0.7 * ang(rng), 0.7 * ang(rng)};
+      mech::PoseData d;
+      mech::reset_to_home(m, d);
+      ASSERT_EQ(mech::close_loops(m, t, d), PoseStatus::ok) << d.message;
+      total[k] += d.iterations;
+    }
+  }
+  std::printf("Newton iterations for 20 cold poses: 2-UPR-PRU %d, 3-RPS %d, 6-UPS %d\n", total[0], total[1], total[2]);
+  // measured 146, 97 and 80 (g++ 12 -O3 and the sanitizer build); 5 % above for rounding near
+  // the tolerance on another compiler
+  EXPECT_LE(total[0], 154);
+  EXPECT_LE(total[1], 102);
+  EXPECT_LE(total[2], 84);
+}
+
+TEST(Closure, MapRowsUseTheLinearPredictor) {
+  // along a straight row of task values each pose starts from the linear extrapolation of the
+  // last two solutions, which is second-order close: two Newton iterations a pose, against
+  // three from the last solution. A turn (a step not in line with the last) is not extrapolated
+  // (an extrapolation the wrong way costs more). Bounds 5 % above the counts measured (printed).
+  const auto m = test::upr_pru();
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  int row = 0, turn = 0;
+  for (int i = 0; i <= 60; ++i) {
+    ASSERT_EQ(mech::close_loops(m, {(-30 + i) * units::deg, 10 * units::deg, 380}, d), PoseStatus::ok);
+    if (i >= 2) row += d.iterations;
+  }
+  // a zig-zag: every step turns by 90 degrees in the (beta, z) plane
+  for (int i = 0; i < 20; ++i) {
+    const double b = 30 * units::deg + (i / 2) * 1 * units::deg, z = 380 + ((i + 1) / 2) * 2.0;
+    ASSERT_EQ(mech::close_loops(m, {b, 10 * units::deg, z}, d), PoseStatus::ok);
+    if (i >= 2) turn += d.iterations;
+  }
+  std::printf("Newton iterations: 59 poses along a row %d, 18 poses of a zig-zag %d\n", row, turn);
+  EXPECT_LE(row, 124);  // measured 118 (177 would be three a pose)
+  EXPECT_LE(turn, 57);  // measured 54
+}
+
+TEST(Closure, ReferencePointMovesWithThePlatform) {
+  // o is a point of the platform: its distances to the platform joints (the S centres) stay
+  // those at home, whatever the pose
+  auto m = test::stewart(test::stewart_geometry());
+  m.point = Vec3(40, -25, 60);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto home = mech::solve_pose(m, {0, 0, 400, 0, 0, 0});
+  const Vec3 o0 = mech::reference_point(m, home);
+  EXPECT_LT((o0 - Vec3(40, -25, 460)).norm(), 1e-9);
+  for (int i = 0; i < 10; ++i) {
+    const auto d = mech::solve_pose(m, {30 * u(rng), 30 * u(rng), 400 + 30 * u(rng), 0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)});
+    const Vec3 o = mech::reference_point(m, d);
+    for (int l = 0; l < 6; ++l) {
+      const double r0 = (mech::joint_frame(m, home, l, 2).point - o0).norm();
+      EXPECT_NEAR((mech::joint_frame(m, d, l, 2).point - o).norm(), r0, 1e-9) << "leg " << l + 1;
+    }
+  }
 }

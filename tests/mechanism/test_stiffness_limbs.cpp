@@ -145,3 +145,27 @@ TEST(StiffnessLimbs, LimbWithoutSegmentsIsRejected) {
   m.limbs[1].joints[1].stiffness = 1e5;
   EXPECT_THROW((void)mech::stiffness_limbs(m, d), InvalidInput);
 }
+
+TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherAreOneJoint) {
+  // the UPR limbs' base U written as two R joints whose points differ by 1e-9 mm (a file's
+  // rounding): both rotations belong to the base joint handed to the FE model, as for the U
+  auto m = test::upr_pru();
+  const auto ref = mech::stiffness_limbs(m, mech::solve_pose(m, {0.3, -0.2, 380}));
+  for (int i = 0; i < 2; ++i) {
+    auto& l = m.limbs[static_cast<std::size_t>(i)];
+    const auto U = l.joints[0];
+    l.joints.insert(l.joints.begin() + 1, test::joint(U.name + "b", mech::JointType::R, U.at + Vec3(1e-9, 0, 0), U.axis2));
+    l.joints[0] = test::joint(U.name + "a", mech::JointType::R, U.at, U.axis);
+    l.segments[0].from.joint = 1;
+    l.segments[0].to.joint = 3;
+    test::set_actuated(l);
+  }
+  const auto limbs = mech::stiffness_limbs(m, mech::solve_pose(m, {0.3, -0.2, 380}));
+  for (int i = 0; i < 2; ++i) {
+    const auto& a = limbs[static_cast<std::size_t>(i)].base_joint;
+    const auto& b = ref[static_cast<std::size_t>(i)].base_joint;
+    ASSERT_EQ(a.axes.size(), 2u) << "limb " << i << ": " << a.type;
+    EXPECT_EQ(a.type, "RR");
+    for (int k = 0; k < 2; ++k) EXPECT_LT((a.axes[static_cast<std::size_t>(k)] - b.axes[static_cast<std::size_t>(k)]).norm(), 1e-9);
+  }
+}

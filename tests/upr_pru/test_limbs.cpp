@@ -153,3 +153,20 @@ TEST(UprPruStiffness, LimbWrenchesBalanceTheExternalWrench) {
   for (std::size_t i = 0; i < 3; ++i) sum += limbs[i].W_O * r.limb_wrench_magnitudes[i];
   EXPECT_TRUE(test::near_rel(sum, spatial::transport_wrench(W, k.o, Vec3::Zero()), 1e-8, 1e-9));
 }
+
+TEST(UprPruLimbs, SectionAxesAsThePaper) {
+  // the paper's local axes (they matter for a section that is not a circle): the UPR limbs' y
+  // axis along the R axis u, the PRU link's x axis along its R axis y (each normal to the limb)
+  const auto m = up::Model::table1();
+  for (const auto& p : test_poses()) {
+    const auto k = up::inverse_kinematics(m, p);
+    const auto L = up::limbs(m, k);
+    for (int i = 0; i < 3; ++i) {
+      const Mat3 F = L[static_cast<std::size_t>(i)].segments.at(0).local_frame();
+      const Vec3 z = F.col(2);
+      const Vec3 axis = i < 2 ? up::u_axis(k) : Vec3::UnitY();
+      const Vec3 n = (axis - axis.dot(z) * z).normalized();
+      EXPECT_NEAR(std::abs(F.col(i < 2 ? 1 : 0).dot(n)), 1.0, 1e-12) << "limb " << i << " beta " << p.beta;
+    }
+  }
+}

@@ -111,7 +111,9 @@ TEST(VsiMap, MirroredAndDirectPathsAgreeWithGeneralEvaluation) {
   W << 1, -2, 3, 1000, -500, 700;
   const auto sym = grid(-40, 40, 9);
   const auto asym = grid(-40, 30, 8);
-  for (const auto* gam : {&sym, &asym}) {
+  // one column off zero, and a constant one: neither is symmetric about gamma = 0
+  const std::vector<double> single = {12 * units::deg}, constant = {-20 * units::deg, -20 * units::deg};
+  for (const auto* gam : {&sym, &asym, &single, &constant}) {
     const auto map = up::vsi_map(m, W, 380, grid(-40, 40, 9), *gam);
     for (std::size_t i = 0; i < map.outer.size(); ++i)
       for (std::size_t j = 0; j < map.inner.size(); ++j) {
