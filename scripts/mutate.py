@@ -142,7 +142,7 @@ def build(targets, timeout=7200):
     return run(["ninja", "-C", BUILD, "-k", "0"] + targets, timeout)
 
 
-def run_tests(env_k=None, timeout=600):
+def run_tests(env_k=None, timeout=60):  # 6x the slowest program (test_fe, 10 s)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     env.pop("PKM_MUTANT", None)
     if env_k is not None:
@@ -236,7 +236,7 @@ def main():
 
     def whole_suite(k):
         env = dict(os.environ, PKM_MUTANT=str(k), OMP_NUM_THREADS="1")
-        rc, out = run(["ctest", "--test-dir", BUILD, "-E", CTEST_EXCLUDE, "-j", "2", "--timeout", "600"],
+        rc, out = run(["ctest", "--test-dir", BUILD, "-E", CTEST_EXCLUDE, "-j", "2", "--timeout", "120", "--stop-on-failure"],
                       3600, env)
         if rc == 0:
             return "survived"
