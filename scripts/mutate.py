@@ -177,11 +177,11 @@ def main():
     print(f"{len(all_sites)} sites in {len(files)} files; running {len(chosen)}", flush=True)
     os.makedirs(TREE, exist_ok=True)
     copy_tree()
-    if not os.path.exists(os.path.join(BUILD, "CMakeCache.txt")):
-        launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
-        subprocess.run(["cmake", "-S", ".", "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                        "-DPKM_BUILD_BENCH=OFF"] + launcher,
-                       cwd=TREE, check=True, capture_output=True)
+    # (re)configured every time: new test folders are new programs
+    launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if shutil.which("ccache") else []
+    subprocess.run(["cmake", "-S", ".", "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                    "-DPKM_BUILD_BENCH=OFF", "-DPKM_WITH_MUJOCO=ON"] + launcher,
+                   cwd=TREE, check=True, capture_output=True)
     os.environ.setdefault("CCACHE_BASEDIR", ROOT)
     targets = [t for t, _ in TESTS] + ["all"]
     t_start = time.time()
