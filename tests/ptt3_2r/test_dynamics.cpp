@@ -164,6 +164,23 @@ TEST(Ptt3Dynamics, SecondFormulationLagrangeAgreesWithKane) {
   std::printf("[ second formulation ] worst relative difference Lagrange vs Kane: %.3e\n", worst);
 }
 
+TEST(Ptt3Dynamics, GravityForcesAreThoseOfThePotentialForAnyGravityDirection) {
+  // a machine mounted on a wall or tilted: gravity across the screws, and a head whose A axis
+  // is offset from the C axis. The gravity forces of
+  // Kane's sums (J^T m g) against the gradient of the potential energy (which needs every
+  // body's centre of mass in the right place, the head's offsets included)
+  Model m = Model::defaults();
+  m.gravity = Vec3(0.6, -0.48, -0.64) * units::standard_gravity;
+  m.d2 = Vec3(25, 10, -160);  // an A axis off the C axis: its point turns with th1
+  const Trajectory tr;
+  const Lagrange lag{m};
+  for (double t = 0.3; t < 6; t += 0.8) {
+    const auto r = inverse_dynamics_checked(m, tr.x(t), tr.xd(t), tr.xdd(t), tr.F(t));
+    const Vec5 G = lag.tau(r.q, Vec5::Zero(), Vec5::Zero(), Vec3::Zero());
+    EXPECT_TRUE(near_rel(G, r.tau.gravity, 1e-7, 1e-6)) << "t = " << t;
+  }
+}
+
 TEST(Ptt3Dynamics, JointSpaceFormReproducesInverseDynamics) {
   Model m = Model::defaults();
   m.screw_reflected_mass = 0.02;

@@ -39,6 +39,17 @@ TEST(UprPruKinematics, UnreachablePoseIsReportedNotNaN) {
     EXPECT_NE(s.find("beta = 40.11 deg, gamma = -5.73 deg, z = 450 mm"), std::string::npos) << s;
     EXPECT_NE(s.find("|z + l3 sin(beta)| = 561.1 mm < l"), std::string::npos) << s;
   }
+  // with l1 = l2 the UPR limbs shrink to nothing at z = 0, whatever beta: singular, said so
+  auto m2 = m;
+  m2.l1 = m2.l2;
+  try {
+    up::inverse_kinematics_checked(m2, {0.2, 0.0, 0.0});
+    FAIL();
+  } catch (const PoseError& e) {
+    EXPECT_EQ(e.status(), PoseStatus::singular);
+    const std::string s = e.what();
+    EXPECT_NE(s.find("pose beta = 11.46 deg, gamma = 0 deg, z = 0 mm: a UPR limb has zero length"), std::string::npos) << s;
+  }
 }
 
 TEST(UprPruModel, ValidateListsEveryProblem) {

@@ -41,10 +41,13 @@ inline LinkAngular link_angular(const Model& m, const Kinematics& kin, int i, co
   // Bias: n_ddot at p_ddot = 0 is D_dot p_dot / L, D_dot = e_z J_dot_i.
   const Vec3 n_dd_bias = ez * sdd_bias / L;
   const double nu_d = n_dot.dot(u), nz_d = n_dot.z(), nt_d = n_dot.dot(t);
-  const Vec3 g_a_dot = (nz_d * u - nu_d * ez) / c2 - g_a * (2.0 * (nu * nu_d + nz * nz_d) / c2);
+  // d/dt g_a = (nz_d u - nu_d e_z) / c2 - g_a 2 (nu nu_d + nz nz_d) / c2. Its first part is
+  // normal to n_dot (u . n_dot = nu_d, e_z . n_dot = nz_d), so only the second reaches
+  // g_a_dot . n_dot, with g_a . n_dot = alpha_dot.
+  const double g_a_dot_n_dot = -alpha_dot * (2.0 * (nu * nu_d + nz * nz_d) / c2);
   // g_b = -t / cos(beta); d/dt (1/cb) = -(d cb/dt) / c2, d cb/dt = -nt nt_d / cb (since cb^2 = 1 - nt^2).
   const Vec3 g_b_dot = -t * (nt * nt_d / (cb * c2));
-  const double alpha_dd_bias = g_a.dot(n_dd_bias) + g_a_dot.dot(n_dot);
+  const double alpha_dd_bias = g_a.dot(n_dd_bias) + g_a_dot_n_dot;
   const double beta_dd_bias = g_b.dot(n_dd_bias) + g_b_dot.dot(n_dot);
   // a2 turns with alpha_dot about t: a2_dot = alpha_dot t x a2.
   r.bias = alpha_dd_bias * t + beta_dd_bias * a2 + beta_dot * alpha_dot * t.cross(a2);
