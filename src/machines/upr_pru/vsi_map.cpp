@@ -16,10 +16,9 @@ struct MirroredRow {
 };
 
 bool symmetric_about_zero(const std::vector<double>& g) {
-  const std::size_t n = g.size();
-  for (std::size_t j = 0; j < n; ++j)
-    if (std::abs(g[j] + g[n - 1 - j]) > 1e-12 * (1.0 + std::abs(g[j]))) return false;
-  return true;
+  // g_j = -g_{n-1-j} for every j, to rounding
+  return std::equal(g.begin(), g.end(), g.rbegin(),
+                    [](double a, double b) { return std::abs(a + b) <= 1e-12 * (1.0 + std::abs(a)); });
 }
 }  // namespace
 
