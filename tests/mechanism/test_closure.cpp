@@ -343,3 +343,32 @@ TEST(Closure, ReferencePointMovesWithThePlatform) {
     }
   }
 }
+
+TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
+  // the 3-RPS legs' segments ending at the S joint, or at the platform point where that joint
+  // sits: the same beams, the same stiffness, in the map path (vsi) and in evaluate
+  const auto m = test::rps3();
+  auto mp = m;
+  for (auto& l : mp.limbs) {
+    l.segments[0].to.joint = -1;
+    l.segments[0].to.platform_point = l.joints[2].at - Vec3(0, 0, 300);  // S centre, platform frame
+  }
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> z(260, 380), ang(-15 * units::deg, 15 * units::deg), u(-1, 1);
+  mech::PoseData d, dp;
+  mech::reset_to_home(m, d);
+  mech::reset_to_home(mp, dp);
+  for (int i = 0; i < 10; ++i) {
+    const std::vector<double> t = {z(rng), ang(rng), ang(rng)};
+    const Vec6 W(u(rng), u(rng), u(rng), 500 * u(rng), 500 * u(rng), 500 * u(rng));
+    ASSERT_EQ(mech::close_loops(m, t, d), PoseStatus::ok);
+    ASSERT_EQ(mech::close_loops(mp, t, dp), PoseStatus::ok);
+    double k = 0, kp = 0;
+    ASSERT_EQ(mech::vsi(m, d, W, k), PoseStatus::ok);
+    ASSERT_EQ(mech::vsi(mp, dp, W, kp), PoseStatus::ok);
+    EXPECT_NEAR(kp, k, 1e-10 * k);
+    const auto r = stiffness::evaluate(mech::stiffness_limbs(m, d), mech::reference_point(m, d), W);
+    const auto rp = stiffness::evaluate(mech::stiffness_limbs(mp, dp), mech::reference_point(mp, dp), W);
+    EXPECT_NEAR(rp.vsi, r.vsi, 1e-10 * r.vsi);
+  }
+}

@@ -140,6 +140,8 @@ TEST(StiffnessLimbs, LimbWithoutSegmentsIsRejected) {
     FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("leg2"), std::string::npos) << e.what();
+    // an RPS leg passes one actuation force and one constraint force
+    EXPECT_NE(std::string(e.what()).find("its 2 wrenches (1 actuation, 1 constraint)"), std::string::npos) << e.what();
   }
   // a spring alone cannot carry the constraint force either
   m.limbs[1].joints[1].stiffness = 1e5;
@@ -167,5 +169,30 @@ TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherAreOneJoint) {
     ASSERT_EQ(a.axes.size(), 2u) << "limb " << i << ": " << a.type;
     EXPECT_EQ(a.type, "RR");
     for (int k = 0; k < 2; ++k) EXPECT_LT((a.axes[static_cast<std::size_t>(k)] - b.axes[static_cast<std::size_t>(k)]).norm(), 1e-9);
+  }
+}
+
+TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
+  // the Stewart's rigid legs (a spring, no segment): U (2 rotations) at the base, S (3) at the
+  // platform, the actuated P between them
+  auto m = test::stewart(test::stewart_geometry());
+  const auto d = mech::solve_pose(m, {5, -3, 410, 0.02, -0.01, 0.03});
+  for (const auto& l : mech::stiffness_limbs(m, d)) {
+    EXPECT_EQ(l.base_joint.axes.size(), 2u) << l.base_joint.type;
+    EXPECT_EQ(l.tip_joint.axes.size(), 3u) << l.tip_joint.type;
+    EXPECT_TRUE(l.base_joint.slides.empty());
+  }
+  // the same with each base U a cylindrical joint (a 6-CPS): one rotation and one slide, both
+  // along the C's axis
+  for (auto& l : m.limbs) l.joints[0].type = mech::JointType::C;
+  const auto dc = mech::solve_pose(m, {5, -3, 410, 0.02, -0.01, 0.03});
+  const auto limbs = mech::stiffness_limbs(m, dc);
+  for (int i = 0; i < 6; ++i) {
+    const auto& l = limbs[static_cast<std::size_t>(i)];
+    const Vec3 axis = mech::joint_frame(m, dc, i, 0).axis;
+    ASSERT_EQ(l.base_joint.axes.size(), 1u) << l.base_joint.type;
+    ASSERT_EQ(l.base_joint.slides.size(), 1u);
+    EXPECT_NEAR(std::abs(l.base_joint.axes[0].dot(axis)), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(l.base_joint.slides[0].normalized().dot(axis)), 1.0, 1e-12);
   }
 }
