@@ -5,7 +5,7 @@ A mutant whose flipped operator does not compile for its operand types is not co
 ("stillborn").
 
     python3 scripts/mutate.py [--count N] [--seed S] [--files a.cpp,b.hpp] [--jobs J]
-                              [--text] [--no-verify]
+                              [--text] [--verify]
 
 Works on a copy of the checkout (out/mutation/tree/, tracked and untracked-unignored files,
 built in out/mutation/tree/build/), never on the checkout itself.
@@ -18,8 +18,9 @@ so a mutant costs a test run, not a rebuild:
 (Sign<K>{} * b is -b when K is active; a * Flip<K, op>{} * b is a op' b then, by C++'s
 precedence and left associativity the same expression the text mutant gives.) A site whose
 rewrite does not compile (a constant expression, a template argument) is put back and run as a
-text mutant instead: the operator flipped in the source, rebuilt. Every survivor is re-run as a
-text mutant too (unless --no-verify), so the counts are those of the text mutants.
+text mutant instead: the operator flipped in the source, rebuilt. With --verify every survivor is
+re-run as a text mutant too (one rebuild each), which tells a survivor in a template that is
+never instantiated (it compiles either way) from one whose flip would not compile.
 --text runs every mutant as a text mutant (slow: one rebuild each).
 
 Writes out/mutation/mutants.csv (every mutant, outcome, seconds) and out/mutation/summary.json,
@@ -82,7 +83,8 @@ def sites(path, root=ROOT):
 
 def run(cmd, timeout, env=None, cwd=TREE):
     try:
-        p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=env)
+        p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace", timeout=timeout,
+                           env=env)
         return p.returncode, p.stdout + p.stderr
     except subprocess.TimeoutExpired:
         return -1, "timeout"
@@ -164,7 +166,8 @@ def main():
     ap.add_argument("--files", default="", help="comma-separated files (default: the core)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="mutants run at once")
     ap.add_argument("--text", action="store_true", help="text mutants only (one rebuild each)")
-    ap.add_argument("--no-verify", action="store_true", help="do not re-run survivors as text mutants")
+    ap.add_argument("--verify", action="store_true",
+                    help="re-run the survivors as text mutants (one rebuild each)")
     a = ap.parse_args()
     files = a.files.split(",") if a.files else CORE
     all_sites = [s for f in files for s in sites(f)]
@@ -263,7 +266,7 @@ def main():
     for s in text_only:
         outcome, secs = text_mutant(s)
         record(s, outcome, secs, "text")
-    if not a.no_verify:
+    if a.verify:
         for s in [s for s in schem if results[s][0] == "survived"]:
             outcome, secs = text_mutant(s)
             if outcome != "survived":
