@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "pkm/core/error.hpp"
 #include "pkm/spatial/screw.hpp"
 
 using namespace pkm;
@@ -28,5 +29,39 @@ TEST(Screw, TransportKeepsPowerAndMovesTheMoment) {
     EXPECT_LT((T_B.head<3>() - w.cross(B - P)).norm(), 1e-12 * 1000);
     EXPECT_LT((twist_transport(A, B) * T_A - T_B).norm(), 1e-12 * 1000);
     EXPECT_NEAR(W_B.dot(T_B), W_A.dot(T_A), 1e-9 * f.norm() * w.norm() * 1000);
+  }
+}
+
+TEST(Screw, ActuationWrenchOfAPrismaticLegIsTheUnitForceAlongIt) {
+  // a U-P-S leg from B to A: the wrench reciprocal to the U and S rotations is a force along
+  // the leg line; scaled to unit work on the slide it is the unit force through A along e
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 B(300 * u(rng), 300 * u(rng), 0), A(150 * u(rng), 150 * u(rng), 400 + 50 * u(rng));
+    const Vec3 e = (A - B).normalized(), a1 = e.unitOrthogonal(), a2 = e.cross(a1);
+    Eigen::Matrix<double, 6, 5> passive;
+    passive << revolute_twist(a1, B), revolute_twist(a2, B), revolute_twist(Vec3::UnitX(), A),
+        revolute_twist(Vec3::UnitY(), A), revolute_twist(Vec3::UnitZ(), A);
+    const Vec6 w = actuation_wrench(passive, prismatic_twist(e));
+    EXPECT_LT((w - line_force(e, A)).norm(), 1e-9 * w.norm()) << i;
+    EXPECT_NEAR(w.dot(prismatic_twist(e)), 1.0, 1e-12);
+    // the slide along a line the S can already move along: no actuation wrench (the S here turns
+    // about A, the slide moves A along e: not in the span; a rotation about the leg is)
+    EXPECT_THROW((void)actuation_wrench(passive, revolute_twist(Vec3::UnitZ(), A)), PoseError);
+  }
+}
+
+TEST(Screw, ReciprocalSystemDoesNotDependOnTheTwistsScale) {
+  // five twists of which the last is the first plus 1e-13 (relative) of another: rank 4 to the
+  // 1e-10 tolerance, so a 2-dimensional reciprocal system, whatever unit the twists are in
+  Eigen::Matrix<double, 6, 5> T;
+  T << revolute_twist(Vec3::UnitX(), Vec3(0, 0, 1)), revolute_twist(Vec3::UnitY(), Vec3(1, 0, 0)),
+      prismatic_twist(Vec3::UnitZ()), revolute_twist(Vec3::UnitZ(), Vec3(0, 1, 0)), Vec6::Zero();
+  T.col(4) = T.col(0) + 1e-13 * revolute_twist(Vec3(1, 1, 0).normalized(), Vec3(0, 0, 2));
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    const auto R = reciprocal_wrenches(scale * T);
+    EXPECT_EQ(R.cols(), 2) << "scale " << scale;
+    EXPECT_LT((R.transpose() * T).cwiseAbs().maxCoeff(), 1e-9);
   }
 }

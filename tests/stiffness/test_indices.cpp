@@ -1,0 +1,50 @@
+// The stiffness indices: the VSI scales as 1/|W|^2 and with the stiffness, does not depend on
+// the point both are taken about, and the directional stiffnesses are the VSI of a unit force
+// or couple.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pkm/spatial/screw.hpp"
+#include "pkm/stiffness/assembly.hpp"
+#include "pkm/stiffness/indices.hpp"
+
+using namespace pkm;
+
+namespace {
+Mat6 random_compliance(std::mt19937& g) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Mat6 A;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) A(i, j) = u(g);
+  Vec6 s;
+  s << 1e-4, 1e-4, 1e-4, 1e-9, 1e-9, 1e-9;  // mm/N and rad/(N*mm)
+  const Mat6 C = s.cwiseSqrt().asDiagonal() * (A * A.transpose() + Mat6::Identity()) * s.cwiseSqrt().asDiagonal();
+  return C;
+}
+}  // namespace
+
+TEST(Indices, VsiScalesAndDoesNotDependOnThePoint) {
+  std::mt19937 g(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 20; ++i) {
+    const Mat6 C = random_compliance(g);
+    const Vec6 W(u(g), u(g), u(g), 300 * u(g), 300 * u(g), 300 * u(g));
+    const double k = stiffness::vsi(C, W);
+    EXPECT_GT(k, 0);
+    EXPECT_NEAR(stiffness::vsi(C, 2 * W), k / 4, 1e-12 * k);
+    EXPECT_NEAR(stiffness::vsi(2 * C, W), k / 2, 1e-12 * k);
+    // the same load and compliance about another point P
+    const Vec3 P(u(g) * 200, u(g) * 200, u(g) * 200);
+    const Vec6 W_P = spatial::transport_wrench(W, Vec3::Zero(), P);
+    EXPECT_NEAR(stiffness::vsi(stiffness::compliance_at(C, P), W_P), k, 1e-9 * k);
+    // a unit force or couple: the directional stiffnesses
+    const Vec3 d(u(g), u(g), u(g));
+    Vec6 F = Vec6::Zero(), M = Vec6::Zero();
+    F.head<3>() = d.normalized();
+    M.tail<3>() = d.normalized();
+    EXPECT_NEAR(stiffness::directional_stiffness(C, 3 * d), stiffness::vsi(C, F), 1e-12 * stiffness::vsi(C, F));
+    EXPECT_NEAR(stiffness::directional_rotational_stiffness(C, 0.2 * d), stiffness::vsi(C, M),
+                1e-12 * stiffness::vsi(C, M));
+  }
+}
