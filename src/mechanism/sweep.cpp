@@ -32,7 +32,7 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
                               : Vec3(d.p + d.R * sg.to.platform_point);
       const double len = b.length();
       if (!(len > 1e-9 * w.L)) return PoseStatus::singular;
-      b.x_hint = ((b.p1 - b.p0) / len).unitOrthogonal();
+      b.x_hint = (b.p1 - b.p0).unitOrthogonal();  // any normal: format-1 sections are axisymmetric
       const auto G = beam::cantilever_compliance(len, beam::section_compliance(sg.section, sg.material));
       C += beam::segment_compliance(b.p0, b.local_frame(), G, s.W_O);
     }

@@ -349,9 +349,17 @@ TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
   // sits: the same beams, the same stiffness, in the map path (vsi) and in evaluate
   const auto m = test::rps3();
   auto mp = m;
-  for (auto& l : mp.limbs) {
-    l.segments[0].to.joint = -1;
-    l.segments[0].to.platform_point = l.joints[2].at - Vec3(0, 0, 300);  // S centre, platform frame
+  for (std::size_t i = 0; i < mp.limbs.size(); ++i) {
+    auto& sg = mp.limbs[i].segments[0];
+    const Vec3 pp = mp.limbs[i].joints[2].at - Vec3(0, 0, 300);  // S centre, platform frame
+    if (i == 0) {  // written from the platform to the R joint
+      sg.from.joint = -1;
+      sg.from.platform_point = pp;
+      sg.to.joint = 0;
+    } else {
+      sg.to.joint = -1;
+      sg.to.platform_point = pp;
+    }
   }
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> z(260, 380), ang(-15 * units::deg, 15 * units::deg), u(-1, 1);
@@ -371,4 +379,24 @@ TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
     const auto rp = stiffness::evaluate(mech::stiffness_limbs(mp, dp), mech::reference_point(mp, dp), W);
     EXPECT_NEAR(rp.vsi, r.vsi, 1e-10 * r.vsi);
   }
+}
+
+TEST(Closure, SegmentShorterThanRoundingIsSingularInBothPaths) {
+  // a segment 1e-8 mm long (1e-9 of the machine is the limit): singular in the map path, a
+  // zero-length error in the single evaluation
+  auto m = test::rps3();
+  m.limbs[1].segments.push_back(test::segment(0, 2, 30, 210000, 80000));  // the leg itself, second
+  auto& sg = m.limbs[1].segments[0];
+  sg.from.joint = 2;  // from the S centre
+  sg.to.joint = -1;
+  sg.to.platform_point = m.limbs[1].joints[2].at - Vec3(0, 0, 300) + Vec3(1e-8, 0, 0);
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  ASSERT_EQ(mech::close_loops(m, {320.0, 0.05, -0.03}, d), PoseStatus::ok);
+  double kappa = -1;
+  EXPECT_EQ(mech::vsi(m, d, Vec6::Unit(2), kappa), PoseStatus::singular);
+  EXPECT_THROW((void)mech::stiffness_limbs(m, d), InvalidInput);
+  m.limbs[1].segments[0].to.platform_point += Vec3(1e-3, 0, 0);  // 1 micron: a (very stiff) beam
+  EXPECT_EQ(mech::vsi(m, d, Vec6::Unit(2), kappa), PoseStatus::ok);
+  EXPECT_NO_THROW((void)mech::stiffness_limbs(m, d));
 }

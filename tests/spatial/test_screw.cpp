@@ -65,3 +65,18 @@ TEST(Screw, ReciprocalSystemDoesNotDependOnTheTwistsScale) {
     EXPECT_LT((R.transpose() * T).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
+
+TEST(Screw, ActuatorThroughTheSphericalJointCentreIsSingular) {
+  // a revolute actuator whose axis passes 1e-4 mm from the centre of an S joint 300 mm from O:
+  // no lever arm worth the name (unit work would need a wrench of 1e4 times the load), an
+  // actuation singularity; 1 mm off, an ordinary actuator
+  const Vec3 A(0, 300, 0);
+  Eigen::Matrix<double, 6, 3> S;
+  S << revolute_twist(Vec3::UnitX(), A), revolute_twist(Vec3::UnitY(), A), revolute_twist(Vec3::UnitZ(), A);
+  const Vec6 near = revolute_twist(Vec3::UnitZ(), A + Vec3(1e-4, 0, 0));
+  EXPECT_THROW((void)actuation_wrench(S, near), PoseError);
+  const Vec6 off = revolute_twist(Vec3::UnitZ(), A + Vec3(1, 0, 0));
+  const Vec6 w = actuation_wrench(S, off);
+  EXPECT_NEAR(w.dot(off), 1.0, 1e-9);
+  EXPECT_LT((S.transpose() * w).cwiseAbs().maxCoeff(), 1e-9 * w.norm());
+}

@@ -36,7 +36,7 @@ workspace::Map2D vsi_map(const Model& m, const Vec6& W_o, double z, const std::v
     cg[j] = std::cos(gamma[j]);
     sg[j] = std::sin(gamma[j]);
   }
-  const bool reachable_gamma = std::all_of(gamma.begin(), gamma.end(), [](double g) { return std::abs(g) < 0.5 * M_PI; });
+  const bool reachable_gamma = std::all_of(gamma.begin(), gamma.end(), [](double g) { return std::abs(g) < M_PI_2; });
   if (symmetric_about_zero(gamma) && reachable_gamma) {
     const Mat6& signs = machines::upr_pru::mirror_y_signs();
     // limb 2 at gamma_j is limb 1 at gamma_{n-1-j} mirrored: one UPR limb per pose
