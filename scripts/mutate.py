@@ -5,7 +5,7 @@ A mutant whose flipped operator does not compile for its operand types is not co
 ("stillborn").
 
     python3 scripts/mutate.py [--count N] [--seed S] [--files a.cpp,b.hpp] [--jobs J]
-                              [--text] [--verify]
+                              [--text] [--verify] [--no-suite]
 
 Works on a copy of the checkout (out/mutation/tree/, tracked and untracked-unignored files,
 built in out/mutation/tree/build/), never on the checkout itself.
@@ -166,6 +166,8 @@ def main():
     ap.add_argument("--files", default="", help="comma-separated files (default: the core)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="mutants run at once")
     ap.add_argument("--text", action="store_true", help="text mutants only (one rebuild each)")
+    ap.add_argument("--no-suite", action="store_true",
+                    help="do not run the survivors through the whole CTest suite")
     ap.add_argument("--verify", action="store_true",
                     help="re-run the survivors as text mutants (one rebuild each)")
     a = ap.parse_args()
@@ -246,7 +248,7 @@ def main():
         failed = re.findall(r"\d+ - (\S+) \(", out)
         return "killed by ctest " + (failed[0] if failed else "(see ctest)")
 
-    for s in [s for s in schem if results[s][0] == "survived"]:
+    for s in [s for s in schem if results[s][0] == "survived" and not a.no_suite]:
         t0 = time.time()
         outcome = whole_suite(ids[s])
         record(s, outcome, time.time() - t0 + results[s][1], "schemata, whole suite")
