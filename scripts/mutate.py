@@ -274,9 +274,8 @@ def main():
             if outcome != "survived":
                 print(f"  verified as text mutant: {outcome}", flush=True)
             record(s, outcome, secs + results[s][1], "schemata, text-verified")
-    for f in files:  # leave the tree as the checkout
+    for f in files:  # leave the copy's sources as the checkout (rebuilt by the next run)
         write(f, original(f))
-    build(targets)
 
     rows = [[s[0], s[1] + 1, s[3], FLIP[s[3]], original(s[0])[s[1]].strip(), *results[s]]
             for s in chosen]
