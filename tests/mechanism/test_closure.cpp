@@ -2,6 +2,7 @@
 // solution with the limbs' wrench systems, and no allocation once PoseData is sized.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -333,15 +334,19 @@ TEST(Closure, ReferencePointMovesWithThePlatform) {
   std::uniform_real_distribution<double> u(-1, 1);
   const auto home = mech::solve_pose(m, {0, 0, 400, 0, 0, 0});
   const Vec3 o0 = mech::reference_point(m, home);
+  double worst_r = 0;
   EXPECT_LT((o0 - Vec3(40, -25, 460)).norm(), 1e-9);
   for (int i = 0; i < 10; ++i) {
     const auto d = mech::solve_pose(m, {30 * u(rng), 30 * u(rng), 400 + 30 * u(rng), 0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng)});
     const Vec3 o = mech::reference_point(m, d);
     for (int l = 0; l < 6; ++l) {
       const double r0 = (mech::joint_frame(m, home, l, 2).point - o0).norm();
-      EXPECT_NEAR((mech::joint_frame(m, d, l, 2).point - o).norm(), r0, 1e-9) << "leg " << l + 1;
+      // round-off of the closure (1e-15 relative at 500 mm): measured 8.5e-14 mm
+      EXPECT_NEAR((mech::joint_frame(m, d, l, 2).point - o).norm(), r0, 5e-13) << "leg " << l + 1;
+      worst_r = std::max(worst_r, std::abs((mech::joint_frame(m, d, l, 2).point - o).norm() - r0));
     }
   }
+  std::printf("reference point to joints: worst distance change %.2e mm\n", worst_r);
 }
 
 TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
@@ -366,6 +371,7 @@ TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
   mech::PoseData d, dp;
   mech::reset_to_home(m, d);
   mech::reset_to_home(mp, dp);
+  double worst = 0;
   for (int i = 0; i < 10; ++i) {
     const std::vector<double> t = {z(rng), ang(rng), ang(rng)};
     const Vec6 W(u(rng), u(rng), u(rng), 500 * u(rng), 500 * u(rng), 500 * u(rng));
@@ -374,11 +380,14 @@ TEST(Closure, SegmentEndingAtThePlatformPointOfItsJoint) {
     double k = 0, kp = 0;
     ASSERT_EQ(mech::vsi(m, d, W, k), PoseStatus::ok);
     ASSERT_EQ(mech::vsi(mp, dp, W, kp), PoseStatus::ok);
-    EXPECT_NEAR(kp, k, 1e-10 * k);
+    // round-off only (the same beams): measured 1.2e-13; the bound 8x that for another build's rounding
+    EXPECT_NEAR(kp, k, 1e-12 * k);
     const auto r = stiffness::evaluate(mech::stiffness_limbs(m, d), mech::reference_point(m, d), W);
     const auto rp = stiffness::evaluate(mech::stiffness_limbs(mp, dp), mech::reference_point(mp, dp), W);
-    EXPECT_NEAR(rp.vsi, r.vsi, 1e-10 * r.vsi);
+    EXPECT_NEAR(rp.vsi, r.vsi, 1e-12 * r.vsi);
+    worst = std::max({worst, std::abs(kp - k) / k, std::abs(rp.vsi - r.vsi) / r.vsi});
   }
+  std::printf("platform-point ends vs joint ends: worst relative VSI difference %.2e\n", worst);
 }
 
 TEST(Closure, SegmentShorterThanRoundingIsSingularInBothPaths) {
