@@ -6,6 +6,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "machines.hpp"
@@ -163,13 +165,20 @@ TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherAreOneJoint) {
     test::set_actuated(l);
   }
   const auto limbs = mech::stiffness_limbs(m, mech::solve_pose(m, {0.3, -0.2, 380}));
+  double worst = 0;
   for (int i = 0; i < 2; ++i) {
     const auto& a = limbs[static_cast<std::size_t>(i)].base_joint;
     const auto& b = ref[static_cast<std::size_t>(i)].base_joint;
     ASSERT_EQ(a.axes.size(), 2u) << "limb " << i << ": " << a.type;
     EXPECT_EQ(a.type, "RR");
-    for (int k = 0; k < 2; ++k) EXPECT_LT((a.axes[static_cast<std::size_t>(k)] - b.axes[static_cast<std::size_t>(k)]).norm(), 1e-9);
+    for (int k = 0; k < 2; ++k) {
+      const double e = (a.axes[static_cast<std::size_t>(k)] - b.axes[static_cast<std::size_t>(k)]).norm();
+      // the 1e-9 mm offset may move the joint angles by ~1e-9 / 500 rad; measured 0 here
+      EXPECT_LT(e, 1e-11);
+      worst = std::max(worst, e);
+    }
   }
+  std::printf("two R joints 1e-9 mm apart vs the U: axes differ by %.2e\n", worst);
 }
 
 TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
