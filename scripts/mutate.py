@@ -171,7 +171,16 @@ def main():
     ap.add_argument("--verify", action="store_true",
                     help="re-run the survivors as text mutants (one rebuild each)")
     a = ap.parse_args()
-    files = a.files.split(",") if a.files else CORE
+    files = [f.strip() for f in a.files.split(",") if f.strip()] if a.files else CORE
+    problems = [f"--files: {f} is not a file of this checkout" for f in files
+                if not os.path.isfile(os.path.join(ROOT, f))]
+    if a.count < 0:
+        problems.append(f"--count must be >= 0 (0: every site), got {a.count}")
+    if a.jobs < 1:
+        problems.append(f"--jobs must be >= 1, got {a.jobs}")
+    if problems:
+        print("mutate.py: " + "; ".join(problems), file=sys.stderr)
+        sys.exit(2)
     all_sites = [s for f in files for s in sites(f)]
     chosen = list(all_sites)
     if a.count:
