@@ -15,6 +15,16 @@ shift || true
 all=(format1 expression dedicated states_csv cli_args)
 harnesses=("$@")
 [ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
+if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
+  echo "fuzz.sh: SECONDS must be a positive whole number, got '$seconds'" >&2
+  exit 2
+fi
+for h in "${harnesses[@]}"; do
+  if [[ " ${all[*]} " != *" $h "* ]]; then
+    echo "fuzz.sh: no harness '$h' (harnesses: ${all[*]})" >&2
+    exit 2
+  fi
+done
 
 # inputs longer than this are truncated while fuzzing (bytes): machine files are 0.5-9 kB
 max_len() {
