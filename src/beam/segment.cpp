@@ -13,8 +13,8 @@ Mat3 Segment::local_frame() const {
     // hint along the axis: take any normal (a circle does not care which)
     x = z.unitOrthogonal();
   }
+  x -= x.dot(z) * z;  // once more: a hint near the axis leaves x.z ~ 1e-16 / offset after the first
   x.normalize();
-  x = (x - x.dot(z) * z).normalized();  // once more: a hint near the axis leaves x.z ~ 1e-16 / offset
   Mat3 F;
   F << x, z.cross(x), z;
   return F;
