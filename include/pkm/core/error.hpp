@@ -15,10 +15,18 @@ class InvalidInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Why a pose cannot be evaluated.
-enum class PoseStatus { ok = 0, unreachable = 1, singular = 2 };
+/// Why a pose cannot be evaluated, or why its result needs care.
+///  - ok: evaluated, well conditioned;
+///  - unreachable: the limbs cannot meet the platform (outside the workspace);
+///  - singular: a wrench system loses rank, the stiffness is not positive definite, or a limb
+///    is at full stretch or fold (boundary singularity);
+///  - ill_conditioned: evaluated, but the stiffness is near singular (eigenvalue span beyond
+///    the documented threshold) or the deformation leaves the small-displacement range;
+///  - limit: the loops close but a joint is outside its `limits`.
+enum class PoseStatus { ok = 0, unreachable = 1, singular = 2, ill_conditioned = 3, limit = 4 };
 
-/// Text form used in CSV files and messages: "ok", "unreachable", "singular".
+/// Text form used in CSV files and messages: "ok", "unreachable", "singular",
+/// "ill-conditioned", "limit".
 const char* to_string(PoseStatus s);
 
 /// A pose outside the workspace (unreachable, joint limit) or at a singularity. CLI exit code 3.
