@@ -15,7 +15,7 @@ namespace {
 
 namespace ptt = pkm::machines::ptt3_2r;
 
-// Magnitudes of the independent model, nominal case (notes/seed001-model.md).
+// Magnitudes of the independent model, nominal case (docs/machining.md, "The benchmark").
 struct NoteRef {
   double screw_force_min_N = 116, screw_force_max_N = 527;
   double gravity_share_max_N = 560, cutting_share_max_N = 38;
@@ -63,7 +63,7 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
   std::string md;
   md += "# Seed 001 reproduced: machining simulation of the 3PTT-2R (Cai, Zhang, Yao 2015, Fig. 5)\n\n";
   md +=
-      "Machine: the built-in `3ptt-2r` (geometry reading and masses of `notes/seed001-model.md`). Benchmark: even "
+      "Machine: the built-in `3ptt-2r` (geometry reading and masses of `docs/3ptt-2r.md`). Benchmark: even "
       "asphere z = 100 mm - sag(r) (1/c = 400 mm, k = -1.5, A4 = 2 m^-3, r <= 100 mm), Archimedean spiral with "
       "5 mm pitch from the pole to r = 100 mm, C rate limited near the pole, 1 s quintic ramp, 10 ms samples; "
       "cutting force 30 N (12 N against the feed, 27.5 N along the upward normal). Tool tip on the surface; "

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The loader of machine files in format `pkm-machine/1` (spec: shared/spec/machine-format.md;
+/// \file The loader of machine files in format `pkm-machine/1` (the format: docs/machine-format.md;
 /// pkm's readings of it: docs/machine-format.md). It builds the generic mechanism::Machine in
 /// internal units (mm, rad, t, t*mm^2, mm/s^2, MPa) from a file in engineering units (mm, deg,
 /// kg, kg*m^2, m/s^2, MPa). It checks the file itself (keys, types, values, references); the

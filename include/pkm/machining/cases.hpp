@@ -1,5 +1,5 @@
 #pragma once
-/// \file The three benchmark machining cases of seed 001 (notes/seed001-model.md):
+/// \file The three benchmark machining cases of seed 001 (docs/machining.md, "The benchmark"):
 /// nominal (v_f = 3 m/min, w_max = 1 rad/s, 5-axis), fast (12 m/min, 3 rad/s, 5-axis) and
 /// 3axis (3 m/min, 1 rad/s, th1 = th2 = 0).
 #include <string>

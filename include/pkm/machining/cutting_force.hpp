@@ -1,5 +1,5 @@
 #pragma once
-/// \file The cutting force of the seed-001 benchmark (notes/seed001-model.md; Table 2 of seed 001:
+/// \file The cutting force of the seed-001 benchmark (docs/machining.md, "The benchmark"; Table 2 of seed 001:
 /// 30 N, spindle 800 rpm).
 ///
 /// Force the workpiece exerts on the tool tip, N:

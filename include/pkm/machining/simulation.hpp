@@ -3,7 +3,7 @@
 /// platform state -> inverse kinematics -> inverse dynamics with its split, the joint-space
 /// coupling and the power balance, at every sample of the path.
 ///
-/// Platform state from the head (notes/seed001-model.md): tip = p + R1 d2 + R2 d_tip with
+/// Platform state from the head (docs/machining.md, "The benchmark"): tip = p + R1 d2 + R2 d_tip with
 /// R1 = Rz(th1), R2 = R1 Rx(th2), so with e1 = R1 d2, e2 = R2 d_tip, w1 = th1_dot e_z,
 /// w2 = w1 + th2_dot a (a = R1 e_x):
 ///   p       = tip - e1 - e2

@@ -1,6 +1,6 @@
 #pragma once
 /// \file The Archimedean spiral tool path of the seed-001 benchmark and its time law
-/// (notes/seed001-model.md, "The benchmark machining case").
+/// (docs/machining.md, "The benchmark").
 ///
 /// Plan path r = b psi, b = pitch / (2 pi), from the pole outwards. Time law
 ///   psi_dot = sigma(t) v_f / sqrt(r^2 + (v_f / w_max)^2),

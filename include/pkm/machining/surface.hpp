@@ -1,5 +1,5 @@
 #pragma once
-/// \file The even-asphere workpiece surface of the seed-001 benchmark (notes/seed001-model.md).
+/// \file The even-asphere workpiece surface of the seed-001 benchmark (docs/machining.md, "The benchmark").
 ///
 /// z(x, y) = z0 - sag(r), r = sqrt(x^2 + y^2),
 /// sag(r) = c r^2 / (1 + sqrt(1 - (1 + k) c^2 r^2)) + A4 r^4.

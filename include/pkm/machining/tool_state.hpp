@@ -1,6 +1,6 @@
 #pragma once
 /// \file The tool-tip motion on the surface and the head angles along the spiral
-/// (notes/seed001-model.md: "5axis" th1 = psi + pi/2, th2 = atan(sag'(r)), the tool along the
+/// (docs/machining.md, "The benchmark": "5axis" th1 = psi + pi/2, th2 = atan(sag'(r)), the tool along the
 /// surface normal; "3axis" th1 = th2 = 0). Everything is analytic in (psi, psi_dot, psi_ddot).
 #include "pkm/machining/spiral_path.hpp"
 #include "pkm/machining/surface.hpp"
