@@ -13,6 +13,8 @@ declare -A grid=(
   [exechon]="--grid a=-25:25:51 --grid b=-25:25:51 --pose z=900"
   [stewart]="--grid a=-15:15:61 --grid b=-15:15:61 --pose x=0,y=0,z=700,c=0"
   [tricept]="--grid x=-300:300:61 --grid y=-300:300:61 --pose z=1000"
+  [3-rrr]="--grid x=-60:60:61 --grid y=-60:60:61 --pose c=0"
+  [hexaglide]="--grid a=-8:8:33 --grid b=-8:8:33 --pose x=0,y=0,z=450,c=0"
 )
 for f in machines/*.yaml; do
   name=$(basename "$f" .yaml)
