@@ -13,7 +13,7 @@
 #include "pkm/core/units.hpp"
 #include "pkm/io/json.hpp"
 #include "pkm/io/output.hpp"
-#include "pkm/plot/scene.hpp"
+#include "pkm/plot/machine_scene.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/indices.hpp"
 
@@ -27,88 +27,6 @@ struct Options {
 };
 
 std::string vec_text(const Vec3& v) { return fmt::format("({}, {}, {})", fmt_num(v.x()), fmt_num(v.y()), fmt_num(v.z())); }
-
-/// The drawing of the machine at the configuration in `d`: limbs as polylines through their
-/// joint points, base and platform outlines, joints by type, the frames, o and the head.
-plot::Scene scene(const mechanism::Machine& m, const mechanism::PoseData& d, const std::string& title) {
-  plot::Scene s;
-  s.title = title;
-  std::vector<Vec3> base, platform;
-  std::vector<std::pair<mechanism::JointType, mechanism::JointFrame>> axes;  // R, U, C axes, drawn short
-  const Vec3 o = mechanism::reference_point(m, d);
-  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
-    const auto& L = m.limbs[i];
-    plot::ScenePolyline line;
-    line.colour = static_cast<int>(i % 8) + 1;
-    line.label = L.name;
-    for (std::size_t j = 0; j < L.joints.size(); ++j) {
-      const auto& J = L.joints[j];
-      if (!J.has_point()) continue;
-      const auto f = mechanism::joint_frame(m, d, static_cast<int>(i), static_cast<int>(j));
-      line.points.push_back(f.point);
-      axes.push_back({J.type, f});
-      s.markers.push_back({f.point, mechanism::to_string(J.type), line.colour,
-                           J.actuated ? J.name + " (act.)" : J.name});
-    }
-    for (const auto& seg : L.segments)
-      if (seg.to.joint < 0) line.points.push_back(d.p + d.R * seg.to.platform_point);
-    if (!line.points.empty()) {
-      base.push_back(line.points.front());
-      platform.push_back(line.points.back());
-    }
-    // actuated prismatic joints have no point: mark the middle of the first two points
-    if (L.actuated >= 0 && !L.joints[static_cast<std::size_t>(L.actuated)].has_point() && line.points.size() >= 2)
-      s.markers.push_back({0.5 * (line.points[0] + line.points[1]), "P", line.colour,
-                           L.joints[static_cast<std::size_t>(L.actuated)].name + " (act.)"});
-    s.lines.push_back(std::move(line));
-  }
-  auto outline = [&](std::vector<Vec3> pts, int colour, const std::string& label) {
-    if (pts.size() < 2) return;
-    const Vec3 c = [&] { Vec3 a = Vec3::Zero(); for (const auto& p : pts) a += p; return Vec3(a / static_cast<double>(pts.size())); }();
-    // order around the centre (in the best-fit plane) so the outline does not cross itself
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : pts) cov += (p - c) * (p - c).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-    const Vec3 e1 = es.eigenvectors().col(2), e2 = es.eigenvectors().col(1);
-    std::sort(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
-      return std::atan2((a - c).dot(e2), (a - c).dot(e1)) < std::atan2((b - c).dot(e2), (b - c).dot(e1));
-    });
-    pts.push_back(pts.front());
-    s.lines.push_back({pts, colour, 1.0, label});
-  };
-  outline(base, 10, "base");
-  outline(platform, 10, "platform");
-  double scale = 0;
-  for (const auto& p : base) scale = std::max(scale, (p - o).norm());
-  scale = std::max(20.0, 0.2 * scale);
-  // the rotation axes of R, C and U joints as short thin lines through their points (U: both)
-  for (const auto& [type, f] : axes) {
-    if (type == mechanism::JointType::S) continue;
-    const double h = 0.35 * scale;
-    s.lines.push_back({{f.point - h * f.axis, f.point + h * f.axis}, 10, 1.0, ""});
-    if (type == mechanism::JointType::U) s.lines.push_back({{f.point - h * f.axis2, f.point + h * f.axis2}, 10, 1.0, ""});
-  }
-  s.frames.push_back({Vec3::Zero(), Mat3::Identity(), scale, "B"});
-  s.frames.push_back({d.p, d.R, 0.8 * scale, "P"});
-  s.markers.push_back({o, "o", 10, "o"});
-  if (m.head.present()) {
-    plot::ScenePolyline h;
-    h.colour = 9;
-    h.width = 3;
-    h.label = "head";
-    h.points.push_back(d.p);
-    for (std::size_t j = 0; j < m.head.joints.size(); ++j) {
-      const auto f = mechanism::head_joint_frame(m, d, static_cast<int>(j));
-      h.points.push_back(f.point);
-      s.markers.push_back({f.point, mechanism::to_string(m.head.joints[j].type), 9, m.head.joints[j].name});
-    }
-    const Vec3 tip = mechanism::tool_tip(m, d);
-    h.points.push_back(tip);
-    s.markers.push_back({tip, "tool", 9, "tool"});
-    s.lines.push_back(std::move(h));
-  }
-  return s;
-}
 
 void run(const Options& o) {
   const auto r = resolve_machine(o.machine);
@@ -212,10 +130,8 @@ void run(const Options& o) {
     png = stem + "_home.png";
   }
   require(std::filesystem::path(png).extension() == ".png", fmt::format("--png: expected a .png file name, got '{}'", png));
-  auto sc = scene(m, d, fmt::format("{} at home", m.name));
-  sc.notes.push_back(r.origin);
-  sc.notes.push_back(fmt::format("home: {}", fmt::join(pose, ", ")));
-  sc.notes.push_back("joints: R revolute, P prismatic, U universal, S spherical, C cylindrical; (act.) actuated; thin grey lines: joint axes");
+  auto sc = plot::machine_scene(m, d, fmt::format("{} at home", m.name));
+  sc.notes.insert(sc.notes.begin(), {r.origin, fmt::format("home: {}", fmt::join(pose, ", "))});
   // stage beside the target and rename: no half-written figure is ever left behind
   const std::filesystem::path target = std::filesystem::absolute(png);
   io::StagedDir staged(target.parent_path());
