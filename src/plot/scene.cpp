@@ -244,6 +244,7 @@ struct LabelRequest {
   std::string text;
   double scale;
   double clearance;  // px from the anchor to keep free (the glyph's half size)
+  std::size_t names = 1;  // labels joined into this one
 };
 
 // The segments drawn in a view, page px (labels prefer places that cross few of them).
@@ -272,47 +273,64 @@ void place_labels(SceneLayout& L, int view, std::vector<LabelRequest> req,
     } else if ((", " + near->text + ", ").find(", " + r.text + ", ") == std::string::npos) {
       near->text += ", " + r.text;
       near->clearance = std::max(near->clearance, r.clearance);
+      near->names += r.names;
     }
   }
   const SceneRect& vb = L.views[static_cast<std::size_t>(view)].box;
   const SceneRect inner{vb.x0 + 2, vb.y0 + 2, vb.x1 - 2, vb.y1 - 2};
-  constexpr std::array<std::array<int, 2>, 8> dirs{
-      {{1, 0}, {-1, 0}, {1, -1}, {1, 1}, {0, -1}, {0, 1}, {-1, -1}, {-1, 1}}};
-  constexpr int kRings = 10;
+  // candidate places at distance d from the anchor: right (centred, higher, lower), left
+  // (likewise), above and below (five horizontal shifts each); fx, fy place the box's centre
+  // relative to the anchor in units of (d + w/2, d + h/2) and of (w, h)
+  struct Place {
+    double sx, sy;  // side: -1, 0, 1 (which side of the anchor)
+    double ox, oy;  // shift along the side, box sizes
+  };
+  constexpr std::array<Place, 18> places{{{1, 0, 0, 0},     {-1, 0, 0, 0},     {1, 0, 0, -0.6},  {1, 0, 0, 0.6},
+                                          {-1, 0, 0, -0.6}, {-1, 0, 0, 0.6},   {0, -1, 0.5, 0},  {0, 1, 0.5, 0},
+                                          {0, -1, 0, 0},    {0, 1, 0, 0},      {0, -1, -0.5, 0}, {0, 1, -0.5, 0},
+                                          {0, -1, 0.25, 0}, {0, 1, 0.25, 0},   {0, -1, -0.25, 0}, {0, 1, -0.25, 0},
+                                          {1, -1, 0, 0},    {-1, 1, 0, 0}}};
+  constexpr int kRings = 14;
   for (const auto& r : merged) {
-    const double w = text_width_px(r.text, r.scale * ch), h = kTextBoxHeight * r.scale * ch;
     double best = INFINITY;
     SceneRect best_box;
     int best_ring = 0;
-    for (int ring = 0; ring < kRings; ++ring) {
-      const double d = r.clearance + 0.2 * ch + ring * 1.1 * ch;
-      if (ring * 0.8 > best) break;  // no farther place can score better
-      for (std::size_t k = 0; k < dirs.size(); ++k) {
-        const double dx = dirs[k][0], dy = dirs[k][1];
-        const double cx = r.anchor.x() + dx * (d + 0.5 * w), cy = r.anchor.y() + dy * (d + 0.5 * h);
-        const SceneRect b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
-        if (!inner.contains(b)) continue;
-        bool free = true;
-        for (const auto& o : L.labels)
-          if (o.box.overlaps(b)) free = false;
-        for (std::size_t g = 0; free && g < L.glyphs.size(); ++g)
-          if (L.glyph_view[g] == view && L.glyphs[g].overlaps(b)) free = false;
-        if (L.triads[static_cast<std::size_t>(view)].overlaps(b)) free = false;
-        if (!free) continue;
-        int n_cross = 0;
-        for (const auto& [a, e] : segments) n_cross += crosses(a, e, b) ? 1 : 0;
-        const double score = n_cross + 0.8 * ring + 0.01 * static_cast<double>(k);
-        if (score < best) best = score, best_box = b, best_ring = ring;
+    double scale = r.scale;
+    // at the label's size, then smaller
+    for (int attempt = 0; attempt < 2 && !std::isfinite(best); ++attempt, scale *= 0.8) {
+      const double w = text_width_px(r.text, scale * ch), h = kTextBoxHeight * scale * ch;
+      for (int ring = 0; ring < kRings; ++ring) {
+        const double d = r.clearance + 0.2 * ch + ring * 0.9 * ch;
+        if (ring * 0.8 > best) break;  // no farther place can score better
+        for (std::size_t k = 0; k < places.size(); ++k) {
+          const auto& pl = places[k];
+          // centre: beyond d on the side(s) given, shifted along the side
+          const double cx = r.anchor.x() + pl.sx * (d + 0.5 * w) + (pl.sx == 0 ? pl.ox * w : 0.0);
+          const double cy = r.anchor.y() + pl.sy * (d + 0.5 * h) + (pl.sy == 0 ? pl.oy * h : 0.0);
+          const SceneRect b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
+          if (!inner.contains(b)) continue;
+          bool free = !L.triads[static_cast<std::size_t>(view)].overlaps(b);
+          for (std::size_t o = 0; free && o < L.labels.size(); ++o)
+            if (L.labels[o].box.overlaps(b)) free = false;
+          for (std::size_t g = 0; free && g < L.glyphs.size(); ++g)
+            if (L.glyph_view[g] == view && L.glyphs[g].overlaps(b)) free = false;
+          if (!free) continue;
+          int n_cross = 0;
+          for (const auto& [a, e] : segments) n_cross += crosses(a, e, b) ? 1 : 0;
+          const double score = n_cross + 0.8 * ring + 0.01 * static_cast<double>(k) + 3.0 * attempt;
+          if (score < best) best = score, best_box = b, best_ring = ring;
+        }
       }
+      if (std::isfinite(best)) break;
     }
     if (!std::isfinite(best)) {
-      ++L.labels_left_out;
+      L.labels_left_out += r.names;
       continue;
     }
     SceneText t;
     t.text = r.text;
     t.box = best_box;
-    t.scale = r.scale;
+    t.scale = scale;
     t.view = view;
     t.anchor = r.anchor;
     t.leader = best_ring > 0;
@@ -381,25 +399,29 @@ SceneLayout layout_scene(const Scene& s, int width_px, int height_px) {
   auto axes_text = [](const Vec3& r, const Vec3& u) {
     return fmt::format("{}-{}", axis_name(axis_index(r)), axis_name(axis_index(u)));
   };
+  // the three orthographic panels; one box side for all three (equal scales)
+  const double c1 = 0.37 * W, c2 = 0.72 * W;
+  const std::array<SceneRect, 3> panels{SceneRect{0, top, c1, mid}, SceneRect{0, mid, c1, H}, SceneRect{c1, mid, c2, H}};
+  const double t = kTickScale * ch;
+  const double left = 6.6 * t, right_m = 1.6 * t, top_m = 2.0 * kViewTitleScale * ch, bottom = 4.0 * t;
+  double side = INFINITY;
+  for (const auto& p : panels) side = std::min({side, p.width() - left - right_m, p.height() - top_m - bottom});
+  side = std::max(side, 10.0);
   auto ortho = [&](SceneView& v, const char* name, const Vec3& right, const Vec3& up, const SceneRect& panel) {
     v.name = name;
     v.right = right;
     v.up = up;
     v.toward_viewer = right.cross(up);
     v.title = fmt::format("{} ({}), seen from {}", name, axes_text(right, up), signed_axis(v.toward_viewer));
-    const double t = kTickScale * ch;
-    const double left = 6.6 * t, right_m = 1.6 * t, top_m = 2.0 * kViewTitleScale * ch, bottom = 4.0 * t;
     const double aw = panel.width() - left - right_m, ah = panel.height() - top_m - bottom;
-    const double side = std::max(10.0, std::min(aw, ah));
     const double x0 = panel.x0 + left + 0.5 * (aw - side), y0 = panel.y0 + top_m + 0.5 * (ah - side);
     v.box = {x0, y0, x0 + side, y0 + side};
     v.centre = box.c;
     v.px_per_mm = side / (2 * box.h);
   };
-  const double c1 = 0.37 * W, c2 = 0.72 * W;
-  ortho(L.views[0], "top", h, v_top, {0, top, c1, mid});
-  ortho(L.views[2], "front", h, a, {0, mid, c1, H});
-  ortho(L.views[3], "side", v_top, a, {c1, mid, c2, H});
+  ortho(L.views[0], "top", h, v_top, panels[0]);
+  ortho(L.views[2], "front", h, a, panels[1]);
+  ortho(L.views[3], "side", v_top, a, panels[2]);
   {
     SceneView& v = L.views[1];
     v.name = "isometric";
@@ -433,15 +455,15 @@ SceneLayout layout_scene(const Scene& s, int width_px, int height_px) {
     }
     // the axis triad: 3.2 characters square in the corner of the box with the fewest glyphs and
     // lines in it (ties: the corner its arrows point away from, then the others)
-    const double t = 3.2 * ch;
+    const double tri = 3.2 * ch;
     const bool at_left = vi == 1 || v.right.dot(Vec3::Ones()) > 0;  // iso: bottom left
     const bool at_bottom = vi == 1 || v.up.dot(Vec3::Ones()) > 0;
     const auto segments = view_segments(s, v);
     double best = INFINITY;
     for (int c = 0; c < 4; ++c) {
-      const bool left = (c & 1) ? !at_left : at_left, bottom = (c & 2) ? !at_bottom : at_bottom;
-      const double x0 = left ? v.box.x0 : v.box.x1 - t, y0 = bottom ? v.box.y1 - t : v.box.y0;
-      const SceneRect r{x0, y0, x0 + t, y0 + t};
+      const bool to_left = (c & 1) ? !at_left : at_left, to_bottom = (c & 2) ? !at_bottom : at_bottom;
+      const double x0 = to_left ? v.box.x0 : v.box.x1 - tri, y0 = to_bottom ? v.box.y1 - tri : v.box.y0;
+      const SceneRect r{x0, y0, x0 + tri, y0 + tri};
       double score = 0.01 * c;
       for (std::size_t g = 0; g < L.glyphs.size(); ++g)
         if (L.glyph_view[g] == vi && L.glyphs[g].overlaps(r)) score += 3;

@@ -122,7 +122,7 @@ struct SceneLayout {
   std::array<SceneView, 4> views;      ///< top, isometric, front, side
   SceneRect legend;                    ///< the legend's region, px
   std::vector<SceneText> labels;       ///< joint and frame labels placed in the views
-  std::size_t labels_left_out = 0;     ///< labels that found no free place (not drawn)
+  std::size_t labels_left_out = 0;     ///< labels that found no free place (not drawn), counted before joining
   Vec3 up_axis = Vec3::UnitZ();        ///< the signed base axis drawn up (nearest to Scene::up)
   /// Boxes the glyphs of the markers take in each view, px (the labels keep clear of them).
   std::vector<SceneRect> glyphs;
