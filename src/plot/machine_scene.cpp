@@ -54,7 +54,7 @@ double machine_size(const Machine& m) {
 }
 
 // The task vectors sampled over the ranges: home, each ranged coordinate at its two ends (the
-// others at home), and the corners of all ranged coordinates (at most 2^6).
+// others at home), and the corners of all ranged coordinates (at most 2^6); none without ranges.
 std::vector<std::vector<double>> range_samples(const Machine& m) {
   std::vector<double> home(m.task.size(), 0.0);
   std::vector<std::size_t> ranged;
@@ -63,6 +63,7 @@ std::vector<std::vector<double>> range_samples(const Machine& m) {
     if (c.pose_index >= 0) home[i] = m.home(c.pose_index);
     if (c.pose_index >= 0 && c.has_range) ranged.push_back(i);  // head joints do not move the limbs
   }
+  if (ranged.empty()) return {};
   std::vector<std::vector<double>> out{home};
   for (std::size_t i : ranged)
     for (double v : {m.task[i].min, m.task[i].max}) {
