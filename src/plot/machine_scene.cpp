@@ -248,24 +248,20 @@ Scene machine_scene(const Machine& m, const PoseData& d, const std::string& titl
   }
   if (std::any_of(s.markers.begin(), s.markers.end(),
                   [](const SceneMarker& k) { return k.label.find("(act.)") != std::string::npos; }))
-    s.legend_notes.push_back("(act.): actuated joint");
+    s.legend_notes.push_back("(act.) actuated");
   std::string travel_note;
   if (!travels.empty()) {
     const auto& src = travels.front().source;
     const bool same = std::all_of(travels.begin(), travels.end(), [&](const SlideTravel& t) { return t.source == src; });
     travel_note = same ? (src == "limits"   ? "; rails: the joints' limits"
-                          : src == "ranges" ? "; rails: the travel over the task ranges"
-                                            : "; rails: +-25 % of the machine's size (no limits, no ranges)")
-                       : "; rails: the joints' limits, or their travel over the task ranges";
+                          : src == "ranges" ? "; rails: travel over the task ranges"
+                                            : "; rails: +-25 % of the machine's size")
+                       : "; rails: the joints' limits or travel over the task ranges";
   }
-  s.notes.push_back(fmt::format("up = -gravity ({:g}, {:g}, {:g}) m/s^2, drawn with {} up the page{}", m.gravity.x() / 1000,
-                                m.gravity.y() / 1000, m.gravity.z() / 1000,
-                                [&] {
-                                  int k = 0;
-                                  s.up.cwiseAbs().maxCoeff(&k);
-                                  return fmt::format("{}{}", s.up[k] > 0 ? "+" : "-", "xyz"[k]);
-                                }(),
-                                travel_note));
+  int k = 0;
+  s.up.cwiseAbs().maxCoeff(&k);
+  s.notes.push_back(fmt::format("up the page: {}{} (gravity {:g}, {:g}, {:g} m/s^2){}", s.up[k] > 0 ? "+" : "-", "xyz"[k],
+                                m.gravity.x() / 1000, m.gravity.y() / 1000, m.gravity.z() / 1000, travel_note));
   return s;
 }
 

@@ -705,14 +705,15 @@ void draw_legend(plstream& pls, const Scene& s, const SceneLayout& L) {
   std::vector<const char*> ctext;
   for (const auto& t : text) ctext.push_back(t.c_str());
   std::vector<PLINT> sym_colours(text.size(), 1), sym_numbers(text.size(), 1), text_colours(text.size(), 1);
-  std::vector<PLFLT> sym_scales(text.size(), 1.2);
+  std::vector<PLFLT> sym_scales(text.size(), 1.6 * scale);
   const double W = L.width_px, H = L.height_px;
   pls.vpor(L.legend.x0 / W, L.legend.x1 / W, 1 - L.legend.y1 / H, 1 - L.legend.y0 / H);
   pls.wind(0, 1, 0, 1);
   PLFLT w = 0, h = 0;
+  // pllegend scales its text by text_scale from the default height, its rows from the current one
   pls.schr(0, scale);
   pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
-             0.0, 0.0, 0.08, 0, 1, 1, 0, 0, n, opt.data(), 0.8, 0.8, 1.5, 0.0, text_colours.data(), ctext.data(),
+             0.0, 0.0, 0.08, 0, 1, 1, 0, 0, n, opt.data(), 0.8, 0.8 * scale, 1.5, 0.0, text_colours.data(), ctext.data(),
              nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(), widths.data(), sym_colours.data(),
              sym_scales.data(), sym_numbers.data(), symbols.data());
 }

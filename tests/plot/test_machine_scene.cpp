@@ -209,3 +209,26 @@ TEST(MachineScene, GalleryLayoutsAreTidy) {
     }
   }
 }
+
+// A C joint's slide: a rail through the joint's point along its axis, the slider at the point
+// moved by the current slide. The 3-PRS with its first leg's R turned into a C (same point and
+// axis), and that slide set to 25 mm by hand.
+TEST(MachineScene, CylindricalSlideIsARail) {
+  auto m = gallery("3-prs");
+  m.limbs[0].joints[1].type = mechanism::JointType::C;
+  mechanism::PoseData d;
+  mechanism::reset_to_home(m, d);
+  ASSERT_EQ(d.q[0].size(), 6u);  // P, C (angle, slide), S
+  d.q[0][2] = 25.0;               // the C's slide, mm
+  const Scene s = machine_scene(m, d, "3-PCS");
+  ASSERT_EQ(s.rails.size(), 4u);  // leg 1: P and C; legs 2, 3: P
+  const auto f = mechanism::joint_frame(m, d, 0, 1);
+  const auto& c = s.rails[1];
+  const Vec3 axis = f.axis.normalized();
+  EXPECT_LT((c.slider - (f.point + 25.0 * axis)).norm(), 16 * kEps * 1000);
+  EXPECT_LT((c.to - c.from).normalized().cross(axis).norm(), 4 * kEps);
+  EXPECT_LT(off_segment(c.slider, c.from, c.to), 16 * kEps * 1000);
+  EXPECT_LT(off_segment(f.point, c.from, c.to), 16 * kEps * 1000);  // home (slide 0) on the rail too
+  // the P rail of that leg still carries the C's point
+  EXPECT_LT((s.rails[0].slider - f.point).norm(), 16 * kEps * 1000);
+}
