@@ -24,24 +24,7 @@ std::size_t first_value(const mechanism::Limb& L, std::size_t j) {
   return col;
 }
 
-// Index of the sliding value of joint J within its values: P 0, C 1 (angle, then slide).
-std::size_t slide_value(const Joint& J) { return J.type == JointType::C ? 1 : 0; }
-
-// The hook for the joint's own travel (format 1 `limits`): `Joint::limits` with `present`, `min`
-// and `max` (internal units; P on the reported value, offset applied for an actuated joint; C:
-// index 1 the slide from home) when mechanism::Joint has that member, nothing otherwise. A
-// template so that it compiles with and without the member.
-template <class J>
-std::optional<std::array<double, 2>> own_limits(const J& joint) {
-  if constexpr (requires { joint.limits.present; joint.limits.min[1]; joint.limits.max[1]; }) {
-    if (joint.limits.present) {
-      const std::size_t k = slide_value(joint);
-      const double off = joint.type == JointType::P && joint.actuated ? joint.offset : 0.0;
-      return std::array<double, 2>{joint.limits.min[k] - off, joint.limits.max[k] - off};
-    }
-  }
-  return std::nullopt;
-}
+std::size_t slide_value(const Joint& J) { return detail::slide_value_index(J.type); }
 
 // The machine's size, mm: the largest distance of a joint point at home from o at home.
 double machine_size(const Machine& m) {
@@ -94,7 +77,7 @@ std::vector<SlideTravel> slide_travels(const Machine& m) {
       t.joint = static_cast<int>(j);
       t.min = INFINITY;
       t.max = -INFINITY;
-      if (const auto lim = own_limits(J)) {
+      if (const auto lim = detail::slide_limits(J)) {
         t.min = (*lim)[0], t.max = (*lim)[1], t.source = "limits";
       }
       out.push_back(t);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -231,4 +232,41 @@ TEST(MachineScene, CylindricalSlideIsARail) {
   EXPECT_LT(off_segment(f.point, c.from, c.to), 16 * kEps * 1000);  // home (slide 0) on the rail too
   // the P rail of that leg still carries the C's point
   EXPECT_LT((s.rails[0].slider - f.point).norm(), 16 * kEps * 1000);
+}
+
+// The hook for joint limits: a joint type with `limits` gives its travel as joint values (P:
+// the stroke minus the actuator offset; C: the slide entry); one without gives nothing.
+TEST(MachineScene, SlideLimitsHook) {
+  struct Limits {
+    bool present = true;
+    std::array<double, 2> min{0, 0}, max{0, 0};
+  };
+  struct WithLimits {
+    mechanism::JointType type = mechanism::JointType::P;
+    bool actuated = true;
+    double offset = 300;
+    Limits limits;
+  };
+  WithLimits p;
+  p.limits.min = {200, 0};
+  p.limits.max = {450, 0};
+  const auto lp = detail::slide_limits(p);
+  ASSERT_TRUE(lp.has_value());
+  EXPECT_EQ((*lp)[0], -100.0);
+  EXPECT_EQ((*lp)[1], 150.0);
+  WithLimits c = p;
+  c.type = mechanism::JointType::C;
+  c.actuated = false;
+  c.limits.min = {-1, -20};
+  c.limits.max = {1, 35};
+  const auto lc = detail::slide_limits(c);
+  ASSERT_TRUE(lc.has_value());
+  EXPECT_EQ((*lc)[0], -20.0);
+  EXPECT_EQ((*lc)[1], 35.0);
+  c.limits.present = false;
+  EXPECT_FALSE(detail::slide_limits(c).has_value());
+  struct WithoutLimits {
+    mechanism::JointType type = mechanism::JointType::P;
+  };
+  EXPECT_FALSE(detail::slide_limits(WithoutLimits{}).has_value());
 }

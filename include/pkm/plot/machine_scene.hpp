@@ -1,6 +1,8 @@
 #pragma once
 /// \file The drawing of a generic machine (mechanism::Machine) at one configuration, as a plot::
 /// Scene: what `pkm machine check --png` draws.
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +22,31 @@ struct SlideTravel {
   std::string source;
 };
 
-/// The travel of every P joint and C slide of `m`, in limb and joint order.
+namespace detail {
+/// Index of a sliding joint's slide among its values: P 0, C 1 (angle, then slide).
+inline std::size_t slide_value_index(mechanism::JointType t) { return t == mechanism::JointType::C ? 1 : 0; }
+
+/// The joint's own travel from the file's `limits`, as joint values from home (mm): a joint type
+/// whose `limits` member has `present`, `min[2]` and `max[2]` (P: on the reported value, the
+/// offset applied for an actuated joint; C: index 1, the slide from home) gives them; a joint
+/// type without that member (mechanism::Joint before the joint limits) gives nothing. A template
+/// so that it compiles with and without the member.
+template <class J>
+std::optional<std::array<double, 2>> slide_limits(const J& joint) {
+  if constexpr (requires { joint.limits.present; joint.limits.min[1]; joint.limits.max[1]; }) {
+    if (joint.limits.present) {
+      const std::size_t k = slide_value_index(joint.type);
+      const double off = joint.type == mechanism::JointType::P && joint.actuated ? joint.offset : 0.0;
+      return std::array<double, 2>{joint.limits.min[k] - off, joint.limits.max[k] - off};
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace detail
+
+/// The travel of every P joint and C slide of `m`, in limb and joint order: the joint's own
+/// `limits` (detail::slide_limits) when it has them, else the values over the task ranges, else
+/// +-25 % of the machine's size.
 std::vector<SlideTravel> slide_travels(const mechanism::Machine& m);
 
 /// The scene of `m` at the configuration in `d` (sized by reset_to_home, closed or at home):
