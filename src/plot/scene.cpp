@@ -737,8 +737,8 @@ void draw_scene(const std::string& png_path, const Scene& scene, int width_px, i
     if (t.leader) {
       // from the anchor to the nearest point of the box
       const Vector2d p(std::clamp(t.anchor.x(), t.box.x0, t.box.x1), std::clamp(t.anchor.y(), t.box.y0, t.box.y1));
-      pls->col0(10);
-      pls->width(1);
+      pls->col0(kBaseColour);
+      pls->width(0.8);
       seg(*pls, t.anchor, p);
     }
     pls->col0(1);
