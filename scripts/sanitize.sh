@@ -4,7 +4,8 @@
 # sanitizer report stops its program with a stack trace and fails the test. Leaks are
 # checked; tests/lsan.supp lists the only suppressed ones (PLplot's cairo driver libraries).
 # The minutes-long solid-model FE tests (FeSolid.*) are left out: they exercise gmsh and ccx
-# (not instrumented) and pkm code the beam tests already run.
+# (not instrumented) and pkm code the beam tests already run. Built without -march=native
+# (PKM_NATIVE=OFF), as a user may build it: CI runs the suite on a second, plain build too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -13,7 +14,7 @@ command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 if [ ! -f build-asan/CMakeCache.txt ]; then
-  cmake -S . -B build-asan "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug -DPKM_SANITIZE=ON \
+  cmake -S . -B build-asan "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug -DPKM_SANITIZE=ON -DPKM_NATIVE=OFF \
     -DPKM_BUILD_BENCH=OFF
 else
   cmake -S . -B build-asan >/dev/null

@@ -1,4 +1,5 @@
 #include "pkm/io/expression.hpp"
+#include "pkm/io/text.hpp"
 
 #include <array>
 #include <charconv>
@@ -237,7 +238,7 @@ ExpressionResult evaluate_expression(const std::string& text, const Parameters& 
   } catch (const Failure& f) {
     r.ok = false;
     r.position = f.position;
-    r.error = fmt::format("{} at character {}", f.message, f.position);
+    r.error = fmt::format("{} at character {}", printable(f.message, 160), f.position);
   }
   return r;
 }

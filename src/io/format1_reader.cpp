@@ -7,6 +7,7 @@
 #include <set>
 
 #include "pkm/core/error.hpp"
+#include "pkm/io/text.hpp"
 
 namespace pkm::io::detail {
 
@@ -29,9 +30,43 @@ mechanism::Place Format1Reader::place(const YAML::Node& node) const {
   return p;
 }
 
+std::string near_names(const std::string& name, const std::vector<std::string>& names, const std::string& what) {
+  if (names.empty()) return fmt::format("{}: none", what);
+  // Levenshtein distance, bounded work: names are short
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    return row[b.size()];
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> best;  // (distance, index)
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k].size() < 64 && name.size() < 64) best.emplace_back(distance(name, names[k]), k);
+  std::stable_sort(best.begin(), best.end());
+  std::string close;
+  for (std::size_t k = 0; k < best.size() && k < 3 && best[k].first <= std::max<std::size_t>(1, name.size() / 3) && best[k].first < name.size(); ++k)
+    close += fmt::format("{}{}", close.empty() ? "" : ", ", printable(names[best[k].second], 40));
+  std::string some;
+  for (std::size_t k = 0; k < names.size() && k < 6; ++k) some += fmt::format("{}{}", k ? ", " : "", printable(names[k], 40));
+  if (names.size() > 6) some += fmt::format(", ... ({} in all)", names.size());
+  return close.empty() ? fmt::format("{}: {}", what, some) : fmt::format("did you mean {}? {}: {}", close, what, some);
+}
+
 void Format1Reader::problem(const YAML::Node& node, const std::string& msg) {
   const auto p = place(node);
   problems_.push_back({p.line, p.column, fmt::format("{}: {}", p.str(), msg)});
+}
+
+void Format1Reader::problem(const mechanism::Place& at, const std::string& msg) {
+  problems_.push_back({at.line, at.column, fmt::format("{}: {}", at.str().empty() ? label_ : at.str(), msg)});
 }
 
 void Format1Reader::problem(const std::string& msg) { problems_.push_back({0, 0, fmt::format("{}: {}", label_, msg)}); }
@@ -89,7 +124,7 @@ std::optional<double> Format1Reader::number(const YAML::Node& node, const std::s
       std::string hint;
       if (later_params.count(id) && !params.count(id))
         hint = fmt::format(" (parameter '{}' is defined later; a parameter may use only earlier ones)", id);
-      problem(node, fmt::format("'{}': cannot evaluate '{}': {}{}", where, s, r.error, hint));
+      problem(node, fmt::format("'{}': cannot evaluate '{}': {}{}", where, printable(s, 80), r.error, hint));
       return std::nullopt;
     }
     if (!std::isfinite(v)) {
@@ -156,7 +191,9 @@ void Format1Reader::finish() const {
     return a.line != b.line ? a.line < b.line : a.column < b.column;
   });
   std::string msg = fmt::format("invalid machine file {} ({} problem{}):", label_, sorted.size(), sorted.size() > 1 ? "s" : "");
-  for (const auto& p : sorted) msg += "\n  " + p.text;
+  const std::size_t shown = std::min(sorted.size(), max_problems_shown);
+  for (std::size_t i = 0; i < shown; ++i) msg += "\n  " + printable(sorted[i].text, 400);
+  if (sorted.size() > shown) msg += fmt::format("\n  ... and {} more", sorted.size() - shown);
   throw InvalidInput(msg);
 }
 

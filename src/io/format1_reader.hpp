@@ -32,6 +32,8 @@ class Format1Reader {
   mechanism::Place place(const YAML::Node& node) const;
   /// Records a problem at `node` (or at the file when `node` has no mark).
   void problem(const YAML::Node& node, const std::string& msg);
+  /// Records a problem at a place recorded earlier (a limb's, a joint's).
+  void problem(const mechanism::Place& at, const std::string& msg);
   /// Records a problem that has no place in the file (e.g. a --set override).
   void problem(const std::string& msg);
   bool ok() const { return problems_.empty(); }
@@ -65,6 +67,13 @@ class Format1Reader {
   std::string label_;
   std::vector<Problem> problems_;
 };
+
+/// At most this many problems are listed in one message (the count says how many there are).
+inline constexpr std::size_t max_problems_shown = 20;
+
+/// "did you mean a, b? <what>: ..." for an unknown `name` among `names`: up to three close ones
+/// by edit distance and the first six names, never the whole list.
+std::string near_names(const std::string& name, const std::vector<std::string>& names, const std::string& what);
 
 /// True for [A-Za-z_][A-Za-z0-9_]*.
 bool is_identifier(const std::string& s);

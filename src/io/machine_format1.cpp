@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "format1_parts.hpp"
+#include "machine_text.hpp"
+#include "pkm/io/text.hpp"
 #include "pkm/core/error.hpp"
 #include "pkm/core/units.hpp"
 
@@ -22,11 +24,10 @@ namespace {
 /// `parameters:` in file order; `overrides` replace values before evaluation.
 void read_parameters(Format1Reader& r, const YAML::Node& node, const Parameters& overrides, Machine& m) {
   std::set<std::string> in_file;
-  std::string list;  // the file's parameter names, in file order
+  std::vector<std::string> list;  // the file's parameter names, in file order
   if (node && node.IsMap()) {
     for (const auto& kv : node)
-      if (kv.first.IsScalar() && r.later_params.insert(kv.first.Scalar()).second)
-        list += (list.empty() ? "" : ", ") + kv.first.Scalar();
+      if (kv.first.IsScalar() && r.later_params.insert(kv.first.Scalar()).second) list.push_back(kv.first.Scalar());
   } else if (node) {
     r.problem(node, "'parameters' must be a map name: value");
   }
@@ -66,8 +67,8 @@ void read_parameters(Format1Reader& r, const YAML::Node& node, const Parameters&
   }
   for (const auto& [name, value] : overrides) {
     if (in_file.count(name)) continue;
-    r.problem(fmt::format("--set {}: '{}' is not a parameter of this file (its parameters: {})", name, name,
-                          list.empty() ? "none" : list));
+    r.problem(fmt::format("--set {}: '{}' is not a parameter of this file ({})", printable(name, 60),
+                          printable(name, 60), detail::near_names(name, list, "its parameters")));
   }
 }
 
@@ -204,21 +205,9 @@ void read_task(Format1Reader& r, const YAML::Node& pose, bool rotation_ok, Machi
   }
 }
 
-YAML::Node parse_yaml(const std::string& text, const std::string& label) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InvalidInput(fmt::format("{}:{}:{}: not a valid YAML file: {}", label, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
-}
+YAML::Node parse_yaml(const std::string& text, const std::string& label) { return detail::parse_one_document(text, label); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(fmt::format("machine file {} cannot be read (missing or not readable)", path));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const std::string& path) { return detail::read_machine_text(path); }
 
 }  // namespace
 
@@ -257,6 +246,13 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
   }
   detail::JointNames names;
   if (root["limbs"]) detail::read_limbs(r, root["limbs"], m, names);
+  for (const auto& L : m.limbs) {
+    int n = 0;
+    for (const auto& J : L.joints) n += mechanism::freedoms(J.type);
+    if (n > mechanism::max_limb_freedoms)
+      r.problem(L.place, fmt::format("limb {} has {} joint freedoms in {} joints; pkm supports at most {} a limb", L.name,
+                                     n, L.joints.size(), mechanism::max_limb_freedoms));
+  }
   if (root["head"]) detail::read_head(r, root["head"], m, names);
   if (pose && pose.IsMap()) read_task(r, pose, rotation_ok, m);
   r.finish();

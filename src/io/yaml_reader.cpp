@@ -1,16 +1,13 @@
 #include "yaml_reader.hpp"
 
+#include "machine_text.hpp"
+
 #include <filesystem>
 
 namespace pkm::io::detail {
 
 YamlReader::YamlReader(const std::string& path) : path_(path) {
-  if (!std::filesystem::exists(path)) throw InvalidInput(fmt::format("machine file {} does not exist", path));
-  try {
-    root_ = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InvalidInput(fmt::format("{}:{}:{}: not a valid YAML file: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
+  root_ = parse_one_document(read_machine_text(path), path);
   if (!root_.IsMap()) throw InvalidInput(fmt::format("{}: a machine file must be a YAML map (key: value)", path));
 }
 

@@ -86,7 +86,7 @@ Motion walk_limb(const Limb& L, const double* v, Visit&& visit) {
 }
 
 /// Largest number of joint freedoms in one limb (fixed-size rank tests).
-inline constexpr int kMaxLimbFreedoms = 24;
+inline constexpr int kMaxLimbFreedoms = max_limb_freedoms;
 using LimbTwists = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxLimbFreedoms>;
 
 /// A length of the machine (mm): the largest distance of a joint point from the platform origin

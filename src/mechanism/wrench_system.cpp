@@ -1,6 +1,9 @@
 #include "wrench_system.hpp"
 
 #include <Eigen/SVD>
+#include <fmt/format.h>
+
+#include "pkm/core/error.hpp"
 
 namespace pkm::mechanism {
 
@@ -28,6 +31,11 @@ void limb_state(const Machine& m, int i, const double* v, const Vec3& c, double 
   const Limb& limb = m.limbs[static_cast<std::size_t>(i)];
   int n = 0;
   for (const auto& J : limb.joints) n += freedoms(J.type);
+  // every buffer below holds at most kMaxLimbFreedoms entries (joints <= freedoms): checked
+  // before anything is written, for machines built in code (the loader checks files first)
+  if (n > kMaxLimbFreedoms)
+    throw InvalidInput(fmt::format("limb {}: {} joint freedoms in {} joints; pkm supports at most {} freedoms a limb",
+                                   limb.name, n, limb.joints.size(), kMaxLimbFreedoms));
   s.T.resize(6, n);
   s.actuated_col = -1;
   int k = 0;

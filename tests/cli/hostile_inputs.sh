@@ -28,12 +28,12 @@ PY
 declare -A why=(
   [nested.yaml]="not a valid YAML file"
   [nested-map.yaml]="not a valid YAML file"
-  [expression.yaml]="nested deeper than"
+  [expression.yaml]="pkm reads machine files of at most 1048576 bytes"
   [minus.yaml]="nested deeper than"
   [1e309.yaml]="out of the range of a double"
   [nan.yaml]="must be a finite number"
   [empty.yaml]="not a machine file"
-  [junk.yaml]="not a valid YAML file"
+  [junk.yaml]="is not UTF-8 text"
   [key.yaml]="keys must be plain names"
 )
 for f in nested.yaml nested-map.yaml expression.yaml minus.yaml 1e309.yaml nan.yaml empty.yaml junk.yaml key.yaml; do

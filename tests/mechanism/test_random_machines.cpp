@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "support/tolerances.hpp"
 #include "pkm/core/error.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/mechanism/pose.hpp"
@@ -35,13 +36,15 @@ constexpr int kPosesPerMachine = 5;
 struct Bound {
   /// |x_closure - x_geometry| / machine length (leg lengths, R planes); measured 1.3e-14.
   static constexpr double closure = 5e-14;
-  /// max |K_ij - K_ji| / sqrt(K_ii K_jj) of sum W C^-1 W^T; measured 6.5e-16.
-  static constexpr double symmetry = 2e-15;
+  /// max |K_ij - K_ji| / sqrt(K_ii K_jj) of sum W C^-1 W^T: round-off, 100 eps (measured
+  /// 6.5e-16 with -march=native, 2.1e-15 on a plain build).
+  static constexpr double symmetry = test::tol::roundoff;
   /// max |K(W T) - K(W)| / max |K|, T random with cond < 100; measured 1.7e-11
   /// (about cond(T)^2 eps).
   static constexpr double basis = 5e-11;
-  /// assemble_stiffness against 0.5 (K + K^T) of the raw sum, / max |K|; measured 3.7e-16.
-  static constexpr double assembly = 2e-15;
+  /// assemble_stiffness against 0.5 (K + K^T) of the raw sum, / max |K|: round-off, 100 eps
+  /// (measured 3.7e-16).
+  static constexpr double assembly = test::tol::roundoff;
   /// velocity map vs central differences (h = 1e-3 mm / 1e-5 rad), relative to the largest
   /// rate of the column; measured 5.6e-10 (truncation h^2 and closure noise 1e-11 / h).
   static constexpr double velocity = 2e-9;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "support/tolerances.hpp"
 #include "pkm/core/error.hpp"
 #include "pkm/spatial/screw.hpp"
 
@@ -24,7 +25,7 @@ TEST(Screw, TransportKeepsPowerAndMovesTheMoment) {
     W_A << f, (P - A).cross(f);
     const Vec6 W_B = transport_wrench(W_A, A, B);
     // round-off only; bounds about 8x the measured (printed), for another build's rounding
-    EXPECT_LT((W_B.tail<3>() - (P - B).cross(f)).norm(), 1.5e-15 * f.norm() * 1000);  // measured 1.8e-16
+    EXPECT_LT((W_B.tail<3>() - (P - B).cross(f)).norm(), test::tol::roundoff * f.norm() * 1000);  // round-off (measured 1.8e-16 at this scale)
     EXPECT_LT((wrench_transport(A, B) * W_A - W_B).norm(), 1e-9 * W_B.norm());
     // a rotation w about the axis through P: the velocity of the point C is w x (C - P)
     Vec6 T_A;
@@ -32,7 +33,7 @@ TEST(Screw, TransportKeepsPowerAndMovesTheMoment) {
     const Vec6 T_B = transport_twist(T_A, A, B);
     EXPECT_LT((T_B.head<3>() - w.cross(B - P)).norm(), 1e-12 * 1000);
     EXPECT_LT((twist_transport(A, B) * T_A - T_B).norm(), 1e-12 * 1000);
-    EXPECT_NEAR(W_B.dot(T_B), W_A.dot(T_A), 1.2e-15 * f.norm() * w.norm() * 1000);  // measured 1.4e-16
+    EXPECT_NEAR(W_B.dot(T_B), W_A.dot(T_A), test::tol::roundoff * f.norm() * w.norm() * 1000);  // measured 1.4e-16
     worst_m = std::max(worst_m, (W_B.tail<3>() - (P - B).cross(f)).norm() / (f.norm() * 1000));
     worst_p = std::max(worst_p, std::abs(W_B.dot(T_B) - W_A.dot(T_A)) / (f.norm() * w.norm() * 1000));
   }
@@ -52,7 +53,7 @@ TEST(Screw, ActuationWrenchOfAPrismaticLegIsTheUnitForceAlongIt) {
     passive << revolute_twist(a1, B), revolute_twist(a2, B), revolute_twist(Vec3::UnitX(), A),
         revolute_twist(Vec3::UnitY(), A), revolute_twist(Vec3::UnitZ(), A);
     const Vec6 w = actuation_wrench(passive, prismatic_twist(e));
-    EXPECT_LT((w - line_force(e, A)).norm(), 4.5e-15 * w.norm()) << i;  // round-off, measured 5.7e-16
+    EXPECT_LT((w - line_force(e, A)).norm(), test::tol::roundoff * w.norm()) << i;  // round-off, measured 5.7e-16
     worst_w = std::max(worst_w, (w - line_force(e, A)).norm() / w.norm());
     EXPECT_NEAR(w.dot(prismatic_twist(e)), 1.0, 1e-12);
     // the slide along a line the S can already move along: no actuation wrench (the S here turns

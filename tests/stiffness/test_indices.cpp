@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "support/tolerances.hpp"
 #include "pkm/spatial/screw.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/indices.hpp"
@@ -36,20 +37,20 @@ TEST(Indices, VsiScalesAndDoesNotDependOnThePoint) {
     const double k = stiffness::vsi(C, W);
     EXPECT_GT(k, 0);
     // round-off only, bounds about 8x the measured (printed): another build rounds differently
-    EXPECT_NEAR(stiffness::vsi(C, 2 * W), k / 4, 1e-15 * k);  // measured 0 (powers of 2)
-    EXPECT_NEAR(stiffness::vsi(2 * C, W), k / 2, 1e-15 * k);
+    EXPECT_NEAR(stiffness::vsi(C, 2 * W), k / 4, test::tol::roundoff * k);  // measured 0 (powers of 2)
+    EXPECT_NEAR(stiffness::vsi(2 * C, W), k / 2, test::tol::roundoff * k);
     // the same load and compliance about another point P
     const Vec3 P(u(g) * 200, u(g) * 200, u(g) * 200);
     const Vec6 W_P = spatial::transport_wrench(W, Vec3::Zero(), P);
-    EXPECT_NEAR(stiffness::vsi(stiffness::compliance_at(C, P), W_P), k, 3e-15 * k);  // measured 3.5e-16
+    EXPECT_NEAR(stiffness::vsi(stiffness::compliance_at(C, P), W_P), k, test::tol::roundoff * k);  // measured 3.5e-16
     // a unit force or couple: the directional stiffnesses
     const Vec3 d(u(g), u(g), u(g));
     Vec6 F = Vec6::Zero(), M = Vec6::Zero();
     F.head<3>() = d.normalized();
     M.tail<3>() = d.normalized();
-    EXPECT_NEAR(stiffness::directional_stiffness(C, 3 * d), stiffness::vsi(C, F), 3.5e-15 * stiffness::vsi(C, F));  // 4.4e-16
+    EXPECT_NEAR(stiffness::directional_stiffness(C, 3 * d), stiffness::vsi(C, F), test::tol::roundoff * stiffness::vsi(C, F));  // 4.4e-16
     EXPECT_NEAR(stiffness::directional_rotational_stiffness(C, 0.2 * d), stiffness::vsi(C, M),
-                3.5e-15 * stiffness::vsi(C, M));
+                test::tol::roundoff * stiffness::vsi(C, M));
     w_scale = std::max({w_scale, std::abs(stiffness::vsi(C, 2 * W) - k / 4) / k, std::abs(stiffness::vsi(2 * C, W) - k / 2) / k});
     w_point = std::max(w_point, std::abs(stiffness::vsi(stiffness::compliance_at(C, P), W_P) - k) / k);
     w_dir = std::max({w_dir, std::abs(stiffness::directional_stiffness(C, 3 * d) / stiffness::vsi(C, F) - 1),

@@ -4,7 +4,17 @@
 // what is measured, so that a change of the computed numbers makes the test fail.
 // Generic comparison helpers: support/near.hpp.
 
+#include <limits>
+
 namespace pkm::test::tol {
+
+/// Machine epsilon. A round-off bound is a stated multiple of it times the problem's scale
+/// (for example 100 eps |K|), never one build's measurement: another compiler, -march or FMA
+/// contraction rounds differently (a bound set at 8x a -march=native measurement failed on a
+/// plain build). The measured-value rule (just above what is measured) is for model errors.
+inline constexpr double eps = std::numeric_limits<double>::epsilon();
+/// The multiple used for the round-off of a few dozen floating-point operations.
+inline constexpr double roundoff = 100 * eps;
 
 /// 2-UPR-PRU stiffness (tests/upr_pru).
 namespace upr_pru {

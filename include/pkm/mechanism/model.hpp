@@ -30,6 +30,9 @@ enum class JointType { R, P, U, S, C };
 const char* to_string(JointType t);
 /// Number of scalar freedoms: R 1, P 1, U 2, S 3, C 2.
 int freedoms(JointType t);
+/// Most joint freedoms one limb may have (the per-limb rank tests are fixed-size); the loader
+/// rejects a file with more, naming the limb (docs/machine-format.md, "Limits on inputs").
+inline constexpr int max_limb_freedoms = 24;
 
 /// Rigid body data (dynamics; carried by the model, not used by stiffness).
 struct Body {

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Classes of hostile input found by a hostile user (issue 17): each ends in exit 2 with a short
+# message naming the problem, never a crash (139), an internal error (1) or megabytes of stderr.
+source "$(dirname "$0")/lib.bash"
+demo="$SRC/tests/data/3rps-demo.yaml"
+W=0,0,1,0,0,0
+H="$TMP/h"
+mkdir -p "$H"
+
+short_stderr() {  # the last message is at most $1 bytes
+  local n; n=$(wc -c < "$TMP/stderr")
+  if [ "$n" -gt "$1" ]; then echo "FAIL: $2: stderr has $n bytes (at most $1)"; fails=$((fails + 1)); else passes=$((passes + 1)); fi
+}
+
+python3 - "$H" "$demo" <<'PY'
+import sys
+out, demo = sys.argv[1], open(sys.argv[2], encoding="utf-8").read()
+def w(name, data):
+    open(f"{out}/{name}", "wb").write(data if isinstance(data, bytes) else data.encode())
+head = ("format: pkm-machine/1\nname: long limb\npose: {rotation: [[a, x], [b, y], [c, z]], task: [z]}\n"
+        "home: {x: 0, y: 0, z: 100, a: 0, b: 0, c: 0}\nlimbs:\n  - name: snake\n    joints:\n")
+w("r25.yaml", head + "".join(f"      - {{name: R{i}, type: R, at: [0, 0, {4*i}], axis: [1, 0, 0]}}\n" for i in range(25)))
+w("s9.yaml", head + "".join(f"      - {{name: S{i}, type: S, at: [0, 0, {4*i}]}}\n" for i in range(9)))
+w("latin1.yaml", demo.replace("name: leg1", "name: leg\xe91").encode("latin-1"))
+w("second-doc.yaml", demo + "---\nformat: pkm-machine/1\nname: another\n")
+w("big.yaml", demo + "# " + "x" * (1 << 20) + "\n")
+params = "".join(f"  p{i}: {i}\n" for i in range(20000))
+w("many-params.yaml", demo.replace("parameters: {rb: 200, rp: 100, h: 300, d: 30, c2: \"cos(120*deg)\", s2: \"sin(120*deg)\"}",
+      "parameters:\n  rb: 200\n  rp: 100\n  h: 300\n  d: 30\n  c2: \"cos(120*deg)\"\n  s2: \"sin(120*deg)\"\n" + params))
+bad = "".join(f"  q{i}: \"1 +\"\n" for i in range(20000))
+w("many-bad.yaml", demo.replace("parameters: {rb: 200, rp: 100, h: 300, d: 30, c2: \"cos(120*deg)\", s2: \"sin(120*deg)\"}",
+      "parameters:\n  rb: 200\n  rp: 100\n  h: 300\n  d: 30\n  c2: \"cos(120*deg)\"\n  s2: \"sin(120*deg)\"\n" + bad))
+w("long-expr.yaml", demo.replace("d: 30,", 'd: "' + "1 + " * 50000 + '",', 1))
+PY
+
+# 1. more freedoms in a limb than the fixed-size rank tests hold: a message, not a segfault
+for f in r25.yaml s9.yaml; do
+  expect_exit 2 "pkm supports at most 24 a limb" "$PKM" machine check "$H/$f" --no-figure
+  expect_exit 2 "$f:6:5: limb snake has" "$PKM" stiffness --machine "$H/$f" --pose z=100 --wrench $W
+done
+
+# 2. bytes that are not UTF-8, in a file or a path; paths the system refuses
+expect_exit 2 "latin1.yaml:10:" "$PKM" stiffness --machine "$H/latin1.yaml" --pose z=320,a=5,b=-4 --wrench $W --json
+expect_exit 2 "is not UTF-8 text" "$PKM" machine check "$H/latin1.yaml" --no-figure
+cp "$demo" "$H/$(printf 'caf\xe9.yaml')"
+expect_exit 2 "is not UTF-8 text" "$PKM" stiffness --machine "$H/$(printf 'caf\xe9.yaml')" --pose z=320,a=5,b=-4 --wrench $W --json
+ln -s "$H/loop2" "$H/loop1"; ln -s "$H/loop1" "$H/loop2"
+expect_exit 2 "Too many levels of symbolic links" "$PKM" stiffness --machine "$H/loop1" --pose z=320,a=5,b=-4 --wrench $W
+long=$(printf 'x%.0s' $(seq 300))
+expect_exit 2 "File name too long" "$PKM" machine check "$H/$long.yaml" --no-figure
+expect_exit 2 "" "$PKM" vsi-map --machine "$demo" --grid a=-5:5:3 --grid b=-5:5:3 --pose z=320 --wrench $W --out "$H/$long" --no-figures
+grep -q "internal error" "$TMP/stderr" && { echo "FAIL: --out with a 300-character name is an internal error"; fails=$((fails + 1)); }
+
+# 6. a second YAML document is an error, not silently ignored
+expect_exit 2 "a second YAML document" "$PKM" machine check "$H/second-doc.yaml" --no-figure
+
+# 5. bounded inputs and bounded messages
+expect_exit 2 "pkm reads machine files of at most 1048576 bytes" "$PKM" machine check "$H/big.yaml" --no-figure
+expect_exit 2 "is not a parameter of this file (did you mean rb? its parameters: rb, rp, h, d, c2, s2, ... (20006 in all))" "$PKM" stiffness --machine "$H/many-params.yaml" \
+  --set rbb=1 --pose z=320,a=5,b=-4 --wrench $W
+short_stderr 1000 "--set of an unknown name among 20006 parameters"
+expect_exit 2 "... and 19980 more" "$PKM" machine check "$H/many-bad.yaml" --no-figure
+short_stderr 12000 "20000 bad parameters"
+expect_exit 2 "cannot evaluate" "$PKM" machine check "$H/long-expr.yaml" --no-figure
+short_stderr 1000 "an error in a 200 kB expression"
+finish
