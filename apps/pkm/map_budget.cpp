@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "pkm/core/error.hpp"
+#include "pkm/mechanism/model.hpp"
 
 namespace pkm::cli {
 
@@ -21,8 +22,17 @@ MapEstimate estimate_vsi_maps(const VsiMapRequest& req) {
   const double total = e.poses_per_map * e.maps;
   e.bytes = e.poses_per_map * kMapBytesPerPose;
   if (req.figures) e.bytes += total * kFigureBytesPerPose + e.poses_per_map * kPlotBytesPerPose;
-  const double limbs = req.machine ? static_cast<double>(std::max<std::size_t>(1, req.machine->machine.limbs.size())) : 1.0;
-  e.seconds_per_pose = e.accelerated ? kAcceleratedSecondsPerPose : limbs * kGenericSecondsPerPoseLimb;
+  double limbs = 1, unknowns = 6;
+  if (req.machine) {
+    const auto& m = req.machine->machine;
+    limbs = static_cast<double>(std::max<std::size_t>(1, m.limbs.size()));
+    unknowns = 6.0 - m.parallel_task_count();
+    for (const auto& L : m.limbs)
+      for (const auto& J : L.joints) unknowns += mechanism::freedoms(J.type);
+  }
+  e.seconds_per_pose = e.accelerated ? kAcceleratedSecondsPerPose
+                                     : limbs * kGenericSecondsPerPoseLimb +
+                                           unknowns * unknowns * unknowns * kGenericSecondsPerUnknown3;
   e.seconds = total * e.seconds_per_pose / e.threads;
   return e;
 }

@@ -9,13 +9,19 @@ namespace pkm::cli {
 
 // ---- per-pose costs: the only place these constants live ----
 // Time, seconds per pose on one core. The generic path (loop closure + limbs + K + VSI,
-// src/workspace/vsi_map.cpp) grows with the number of limbs: measured 2026-12-15 on this
-// project's 2-core machine (busy with other builds) as the user time of `OMP_NUM_THREADS=1 pkm
-// vsi-map --no-figures` over 100 x 100 poses: 3-PRS 52 us (3 limbs), 3PTT-2R 58 us (3),
-// Tricept 82 us (4), Stewart 174 us (6), i.e. 17-29 us per limb; 30 us per limb is used. The
-// dedicated 2-UPR-PRU kernel: 0.59 us (README "Speed", per-pose VSI, 1 thread; the mirrored
-// path over a symmetric gamma grid is faster still).
+// src/workspace/vsi_map.cpp) costs a part per limb (its chain, wrench systems and compliance)
+// and a part that grows with the cube of the closure's unknowns n = free pose coordinates +
+// every joint freedom (the dense normal equations, factorised at each Newton iteration):
+//   t = limbs * kGenericSecondsPerPoseLimb + n^3 * kGenericSecondsPerUnknown3.
+// Per limb: measured 2026-12-15 on this project's 2-core machine as the user time of
+// `OMP_NUM_THREADS=1 pkm vsi-map --no-figures` over 100 x 100 poses: 3-PRS 52 us (3 limbs),
+// 3PTT-2R 58 us (3), Tricept 82 us (4), Stewart 174 us (6), i.e. 17-29 us per limb; 30 us is
+// used. Cubic part: one pose of a 400-limb machine (6 actuated UPS + passive UPS, n = 2406)
+// took 17 s (issue 17), 1.2e-9 s * n^3; for the Stewart (n = 36) it adds 0.06 us. The
+// dedicated 2-UPR-PRU kernel: 0.59 us (docs/speed.md, per-pose VSI, 1 thread; the mirrored path
+// over a symmetric gamma grid is faster still).
 inline constexpr double kGenericSecondsPerPoseLimb = 30e-6;
+inline constexpr double kGenericSecondsPerUnknown3 = 1.2e-9;
 inline constexpr double kAcceleratedSecondsPerPose = 0.6e-6;
 // Memory, bytes per pose of one map while it is written: the map (value 8 B + status 4 B,
 // an enum of int), the CSV text (~45 B a line, held twice while the rows are joined); with

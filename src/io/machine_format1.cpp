@@ -232,6 +232,9 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
         (std::string(k) == "description" ? m.description : m.source) = root[k].Scalar();
     }
 
+  if (const YAML::Node ps = root["parameters"]; ps && ps.IsMap() && ps.size() > max_parameters)
+    throw InvalidInput(fmt::format("{}: {} parameters; pkm reads at most {} (docs/machine-format.md, \"Limits on inputs\")",
+                                   r.place(ps).str(), ps.size(), max_parameters));
   read_parameters(r, root["parameters"], overrides, m);
 
   const YAML::Node pose = root["pose"];
@@ -245,7 +248,11 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
     if (r.keys(p, "platform", {"body"}, {"body"}) && p["body"]) m.platform_body = detail::read_body(r, p["body"], "platform.body");
   }
   detail::JointNames names;
-  if (root["limbs"]) detail::read_limbs(r, root["limbs"], m, names);
+  if (const YAML::Node ls = root["limbs"]; ls && ls.IsSequence() && ls.size() > max_limbs)
+    throw InvalidInput(fmt::format("{}: {} limbs; pkm reads at most {} (docs/machine-format.md, \"Limits on inputs\")",
+                                   r.place(ls).str(), ls.size(), max_limbs));
+  if (ls)
+    detail::read_limbs(r, ls, m, names);
   for (const auto& L : m.limbs) {
     int n = 0;
     for (const auto& J : L.joints) n += mechanism::freedoms(J.type);

@@ -24,12 +24,15 @@ w("s9.yaml", head + "".join(f"      - {{name: S{i}, type: S, at: [0, 0, {4*i}]}}
 w("latin1.yaml", demo.replace("name: leg1", "name: leg\xe91").encode("latin-1"))
 w("second-doc.yaml", demo + "---\nformat: pkm-machine/1\nname: another\n")
 w("big.yaml", demo + "# " + "x" * (1 << 20) + "\n")
-params = "".join(f"  p{i}: {i}\n" for i in range(20000))
+params = "".join(f"  p{i}: {i}\n" for i in range(9000))
 w("many-params.yaml", demo.replace("parameters: {rb: 200, rp: 100, h: 300, d: 30, c2: \"cos(120*deg)\", s2: \"sin(120*deg)\"}",
       "parameters:\n  rb: 200\n  rp: 100\n  h: 300\n  d: 30\n  c2: \"cos(120*deg)\"\n  s2: \"sin(120*deg)\"\n" + params))
-bad = "".join(f"  q{i}: \"1 +\"\n" for i in range(20000))
+bad = "".join(f"  q{i}: \"1 +\"\n" for i in range(9000))
 w("many-bad.yaml", demo.replace("parameters: {rb: 200, rp: 100, h: 300, d: 30, c2: \"cos(120*deg)\", s2: \"sin(120*deg)\"}",
       "parameters:\n  rb: 200\n  rp: 100\n  h: 300\n  d: 30\n  c2: \"cos(120*deg)\"\n  s2: \"sin(120*deg)\"\n" + bad))
+w("101-limbs.yaml", head.split("limbs:")[0] + "limbs:\n" + "".join(
+    f"  - name: l{i}\n    joints:\n      - {{name: S{i}, type: S, at: [{i}, 0, 0]}}\n" for i in range(101)))
+w("10001-params.yaml", "format: pkm-machine/1\nname: p\nparameters:\n" + "".join(f"  p{i}: {i}\n" for i in range(10001)))
 w("long-expr.yaml", demo.replace("d: 30,", 'd: "' + "1 + " * 50000 + '",', 1))
 PY
 
@@ -56,11 +59,14 @@ expect_exit 2 "a second YAML document" "$PKM" machine check "$H/second-doc.yaml"
 
 # 5. bounded inputs and bounded messages
 expect_exit 2 "pkm reads machine files of at most 1048576 bytes" "$PKM" machine check "$H/big.yaml" --no-figure
-expect_exit 2 "is not a parameter of this file (did you mean rb? its parameters: rb, rp, h, d, c2, s2, ... (20006 in all))" "$PKM" stiffness --machine "$H/many-params.yaml" \
+expect_exit 2 "is not a parameter of this file (did you mean rb? its parameters: rb, rp, h, d, c2, s2, ... (9006 in all))" "$PKM" stiffness --machine "$H/many-params.yaml" \
   --set rbb=1 --pose z=320,a=5,b=-4 --wrench $W
-short_stderr 1000 "--set of an unknown name among 20006 parameters"
-expect_exit 2 "... and 19980 more" "$PKM" machine check "$H/many-bad.yaml" --no-figure
-short_stderr 12000 "20000 bad parameters"
+short_stderr 1000 "--set of an unknown name among 9006 parameters"
+expect_exit 2 "... and 8980 more" "$PKM" machine check "$H/many-bad.yaml" --no-figure
+short_stderr 12000 "9000 bad parameters"
+expect_exit 2 "101-limbs.yaml:6:3: 101 limbs; pkm reads at most 100" "$PKM" machine check "$H/101-limbs.yaml" --no-figure
+expect_exit 2 "10001 parameters; pkm reads at most 10000" "$PKM" machine check "$H/10001-params.yaml" --no-figure
+short_stderr 1000 "10001 parameters"
 expect_exit 2 "cannot evaluate" "$PKM" machine check "$H/long-expr.yaml" --no-figure
 short_stderr 1000 "an error in a 200 kB expression"
 finish

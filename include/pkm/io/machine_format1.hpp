@@ -4,6 +4,7 @@
 /// internal units (mm, rad, t, t*mm^2, mm/s^2, MPa) from a file in engineering units (mm, deg,
 /// kg, kg*m^2, m/s^2, MPa). It checks the file itself (keys, types, values, references); the
 /// mobility check (mechanism::mobility) is the caller's.
+#include <cstddef>
 #include <string>
 
 #include "pkm/io/expression.hpp"
@@ -13,6 +14,12 @@ namespace pkm::io {
 
 /// The one value of `format:` this loader reads.
 inline constexpr const char* kFormat1 = "pkm-machine/1";
+
+/// Limits on inputs (docs/machine-format.md, "Limits on inputs"), each an error naming the
+/// place when exceeded: a file of at most 1 MiB, at most `max_limbs` limbs, at most
+/// `max_parameters` parameters, at most mechanism::max_limb_freedoms joint freedoms a limb.
+inline constexpr std::size_t max_limbs = 100;
+inline constexpr std::size_t max_parameters = 10000;
 
 /// Loads a format-1 file. `overrides` (--set): replaces parameter values before evaluation, so
 /// derived parameters and every expression follow; each name must be a parameter of the file.
