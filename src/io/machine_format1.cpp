@@ -248,11 +248,12 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
     if (r.keys(p, "platform", {"body"}, {"body"}) && p["body"]) m.platform_body = detail::read_body(r, p["body"], "platform.body");
   }
   detail::JointNames names;
-  if (const YAML::Node ls = root["limbs"]; ls && ls.IsSequence() && ls.size() > max_limbs)
-    throw InvalidInput(fmt::format("{}: {} limbs; pkm reads at most {} (docs/machine-format.md, \"Limits on inputs\")",
-                                   r.place(ls).str(), ls.size(), max_limbs));
-  if (ls)
+  if (const YAML::Node ls = root["limbs"]) {
+    if (ls.IsSequence() && ls.size() > max_limbs)
+      throw InvalidInput(fmt::format("{}: {} limbs; pkm reads at most {} (docs/machine-format.md, \"Limits on inputs\")",
+                                     r.place(ls).str(), ls.size(), max_limbs));
     detail::read_limbs(r, ls, m, names);
+  }
   for (const auto& L : m.limbs) {
     int n = 0;
     for (const auto& J : L.joints) n += mechanism::freedoms(J.type);
