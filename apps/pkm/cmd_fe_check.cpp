@@ -1,6 +1,7 @@
 // pkm fe-check: an independent finite-element check (CalculiX) of the stiffness at one pose.
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@ struct Options {
   std::string model = "beam", mesh = "medium", coupling = "distributing";
   std::string out;
   std::string ccx, gmsh;
+  std::string tolerance;  ///< empty: fe::default_tolerance of the model
   int threads = 0;
   bool json = false;
 };
@@ -43,6 +45,8 @@ void run(const Options& o) {
   fo.ccx.threads = o.threads;
   fo.gmsh = o.gmsh;
   require(!o.out.empty(), "--out: give the folder for the deck, the mesh and the CalculiX output");
+  const double tol = o.tolerance.empty() ? fe::default_tolerance(fo.model) : parse_list("--tolerance", o.tolerance, 1)[0];
+  require(tol > 0, fmt::format("--tolerance: expected a relative error > 0, got {}", o.tolerance));
   const auto d = solve_pose_checked(m, task);
   const auto limbs = mechanism::stiffness_limbs(m, d);
   const Vec3 o_B = mechanism::reference_point(m, d);
@@ -50,6 +54,8 @@ void run(const Options& o) {
   io::StagedDir staged(o.out);
   const auto c = fe::compare(limbs, o_B, W, fo, staged.path("."));
   staged.commit();
+  const fe::WorstEntry worst = fe::worst_entry(c);
+  const bool agrees = worst.relative <= tol;
 
   if (o.json) {
     nlohmann::json j;
@@ -68,6 +74,10 @@ void run(const Options& o) {
     j["analytic"] = side(c.analytic.C_o, c.analytic.D_o);
     j["relative_error"] = side(c.C_rel, c.D_rel);
     j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
+    j["tolerance"] = tol;
+    j["worst_entry"] = {{"name", worst.name()}, {"fe", worst.fe}, {"analytic", worst.analytic},
+                        {"relative_error", worst.relative}};
+    j["agrees"] = agrees;
     j["nodes"] = c.fe.nodes;
     j["elements"] = c.fe.elements;
     j["equations"] = c.fe.equations;
@@ -80,6 +90,8 @@ void run(const Options& o) {
                   {"wrench_at_o", "N, N*mm"},
                   {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"}};
     std::cout << j.dump(2) << "\n";
+    std::cout.flush();
+    fe::require_agreement(c, tol);  // exit 4 after the results
     return;
   }
   fmt::print("Finite-element check (CalculiX, {} model{}) of {} at {}\n",
@@ -104,6 +116,10 @@ void run(const Options& o) {
                100.0 * c.D_rel(i));
   fmt::print("\nworst relative error: compliance {:.4f} %, deformation {:.4f} %\n", 100.0 * c.max_C_rel,
              100.0 * c.max_D_rel);
+  fmt::print("verdict: {} (worst compliance entry {}: relative error {:.3g}, tolerance {:.3g})\n",
+             agrees ? "agree" : "DISAGREE", worst.name(), worst.relative, tol);
+  std::fflush(stdout);
+  fe::require_agreement(c, tol);  // exit 4 after the results
 }
 
 const Command reg([](CLI::App& app) {
@@ -122,6 +138,9 @@ const Command reg([](CLI::App& app) {
       ->required();
   sub->add_option("--ccx", opt->ccx, "CalculiX executable (default: $PKM_CCX, else ccx on PATH)");
   sub->add_option("--gmsh", opt->gmsh, "gmsh executable for the solid model (default: $PKM_GMSH, else gmsh on PATH)");
+  sub->add_option("--tolerance", opt->tolerance,
+                  "largest accepted relative error of a compliance entry (scaled, as printed); exit 4 beyond it "
+                  "(default 1e-3 for the beam model, 5e-2 for the solid one)");
   sub->add_option("--threads", opt->threads, "threads for ccx (default: $OMP_NUM_THREADS, else 2)");
   sub->add_flag("--json", opt->json, "one JSON object on stdout");
   sub->callback([opt] { run(*opt); });

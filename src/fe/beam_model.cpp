@@ -129,30 +129,35 @@ Deck beam_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o) {
     const std::string where = "limb " + limb.name;
     require(!limb.segments.empty() || !limb.springs.empty(),
             fmt::format("fe: {} has neither an elastic segment nor an actuator spring", where));
-    // chain: ground | actuator springs | base joint | segments (rigid gaps) | tip joint | platform.
-    // The springs sit at the base end: anything rigid in series gives the same limb compliance.
+    // chain: ground | actuator springs | junction 0 | segment 1 | junction 1 | ... | junction n |
+    // platform. The springs sit at the base end: anything rigid in series gives the same limb
+    // compliance (small motions: the chain's twists add).
+    const auto chain = limb.joint_chain();
+    const std::size_t nseg = limb.segments.size();
     const detail::Motion sprung = detail::through_springs(d, ground, limb);
-    const detail::Motion base = detail::through_joint(d, sprung, limb.base_joint, where + " base joint");
-    const detail::Motion tip = detail::through_joint(d, platform, limb.tip_joint, where + " tip joint");
-    if (limb.segments.empty()) {
-      detail::attach_rigid_limb(d, base, tip, platform, "fe: " + where);
+    const detail::Motion base = detail::through_junction(d, sprung, chain.front(), where, 0, nseg);
+    if (nseg == 0) {
+      detail::attach_rigid_limb(d, base, platform, platform, "fe: " + where);
       continue;
     }
+    const detail::Motion tip = detail::through_junction(d, platform, chain.back(), where, nseg, nseg);
     int prev_end = 0;
-    for (std::size_t s = 0; s < limb.segments.size(); ++s) {
+    for (std::size_t s = 0; s < nseg; ++s) {
       const auto nodes = add_beam_segment(d, limb.segments[s], fmt::format("{} segment {}", where, s + 1));
       if (s == 0) {
         detail::attach_translations(d, nodes.start, base);
         detail::attach_rotations(d, nodes.start, base);
       } else {
-        // rigid link from the previous segment's end node (a body with that node's motion)
+        // the previous segment's end node (a rigid body with that node's motion), then the
+        // passive joints of the junction between the two segments
         detail::Motion link;
         link.translation_node = prev_end;
         link.translation_point = d.nodes[static_cast<std::size_t>(prev_end - 1)];
         for (int k = 0; k < 3; ++k)
           link.terms.push_back({prev_end, k + 4, Vec3::Unit(k), link.translation_point, Vec3::Zero()});
-        detail::attach_translations(d, nodes.start, link);
-        detail::attach_rotations(d, nodes.start, link);
+        const detail::Motion next = detail::through_junction(d, link, chain[s], where, s, nseg);
+        detail::attach_translations(d, nodes.start, next);
+        detail::attach_rotations(d, nodes.start, next);
       }
       prev_end = nodes.end;
     }

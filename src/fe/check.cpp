@@ -163,4 +163,35 @@ Comparison compare(const std::vector<stiffness::Limb>& limbs, const Vec3& o, con
   return c;
 }
 
+std::string WorstEntry::name() const {
+  static const char* rows[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  static const char* cols[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  return fmt::format("C[{},{}]", rows[row], cols[col]);
+}
+
+WorstEntry worst_entry(const Comparison& c) {
+  WorstEntry w;
+  w.relative = -1;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i)
+      if (!(c.C_rel(i, j) <= w.relative)) {  // a NaN is the worst entry
+        w.row = i;
+        w.col = j;
+        w.relative = c.C_rel(i, j);
+        if (std::isnan(w.relative)) return {i, j, c.fe.C_o(i, j), c.analytic.C_o(i, j), w.relative};
+      }
+  w.fe = c.fe.C_o(w.row, w.col);
+  w.analytic = c.analytic.C_o(w.row, w.col);
+  return w;
+}
+
+void require_agreement(const Comparison& c, double tol) {
+  require(std::isfinite(tol) && tol > 0, fmt::format("--tolerance: expected a finite number > 0, got {}", tol));
+  const WorstEntry w = worst_entry(c);
+  if (w.relative <= tol) return;
+  throw ToolError(4, fmt::format("the FE ({} model) and analytic compliances disagree: {} is {:.7g} (FE) against "
+                                 "{:.7g} (analytic), relative error {:.3g} > tolerance {:.3g}",
+                                 to_string(c.fe.model), w.name(), w.fe, w.analytic, w.relative, tol));
+}
+
 }  // namespace pkm::fe

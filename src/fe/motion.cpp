@@ -99,6 +99,22 @@ Motion through_joint(Deck& d, const Motion& body, const stiffness::JointRotation
   return m;
 }
 
+std::string junction_name(std::size_t index, std::size_t segments) {
+  if (index == 0) return segments == 0 ? "between base and platform" : "at the base";
+  if (index == segments) return "at the platform";
+  return fmt::format("between segments {} and {}", index, index + 1);
+}
+
+Motion through_junction(Deck& d, const Motion& body, const stiffness::Junction& junction, const std::string& where,
+                        std::size_t index, std::size_t segments) {
+  Motion m = body;
+  for (std::size_t j = 0; j < junction.size(); ++j)
+    m = through_joint(d, m, junction[j],
+                      fmt::format("{} joint {} ({} of {} {})", where, junction[j].type.empty() ? "?" : junction[j].type,
+                                  j + 1, junction.size(), junction_name(index, segments)));
+  return m;
+}
+
 Motion through_springs(Deck& d, const Motion& body, const stiffness::Limb& limb) {
   Motion m = body;
   for (std::size_t i = 0; i < limb.springs.size(); ++i) {
@@ -130,25 +146,37 @@ void attach_rigid_limb(Deck& d, const Motion& base, const Motion& tip, const Mot
   // own DOFs: every base term (ground has none), then the tip terms after the platform's
   std::vector<FreeTerm> own(base.terms);
   for (std::size_t i = platform.terms.size(); i < tip.terms.size(); ++i) own.push_back(tip.terms[i]);
-  require(own.size() == 6,
+  const auto n = static_cast<Eigen::Index>(own.size());
+  require(n >= 6,
           fmt::format("{}: a limb without elastic segments must be a rigid link whose actuator springs and passive "
-                      "joints free exactly six independent motions; it frees {}",
+                      "joints free six independent motions; it frees {}",
                       where, own.size()));
   // M q = V_O: base twist = tip twist, M = [base twists, -tip twists]
-  Mat6 M;
-  for (std::size_t i = 0; i < 6; ++i)
-    M.col(static_cast<Eigen::Index>(i)) = (i < base.terms.size() ? 1.0 : -1.0) * own[i].twist_O();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> M(6, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    M.col(i) = (static_cast<std::size_t>(i) < base.terms.size() ? 1.0 : -1.0) * own[static_cast<std::size_t>(i)].twist_O();
   // independence on a unit-free M: translation rows over a length scale, columns normalised
   double L = 1.0;
   for (const auto& t : own) L = std::max(L, t.point.norm());
-  Mat6 S = M;
+  Eigen::MatrixXd S = M;
   S.topRows<3>() /= L;
-  for (int c = 0; c < 6; ++c) S.col(c).normalize();
-  const Vec6 sv = Eigen::JacobiSVD<Mat6>(S).singularValues();
+  for (Eigen::Index c = 0; c < n; ++c) S.col(c).normalize();
+  // the six dependent DOFs: the best-conditioned columns
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(S);
+  std::vector<Eigen::Index> dep(6), rest;
+  for (int k = 0; k < 6; ++k) dep[static_cast<std::size_t>(k)] = qr.colsPermutation().indices()(k);
+  for (Eigen::Index c = 0; c < n; ++c)
+    if (std::find(dep.begin(), dep.end(), c) == dep.end()) rest.push_back(c);
+  Mat6 Sd, Md;
+  for (int k = 0; k < 6; ++k) {
+    Sd.col(k) = S.col(dep[static_cast<std::size_t>(k)]);
+    Md.col(k) = M.col(dep[static_cast<std::size_t>(k)]);
+  }
+  const Vec6 sv = Eigen::JacobiSVD<Mat6>(Sd).singularValues();
   require(sv(5) > 1e-9 * sv(0),
           fmt::format("{}: a limb without elastic segments must be a rigid link whose actuator springs and passive "
-                      "joints free six independent motions; they are dependent (a mechanism, or a spring twist "
-                      "the joints already free)",
+                      "joints free six independent motions; they free fewer (a limb that would transmit a "
+                      "constraint wrench needs an elastic segment; or a spring twist the joints already free)",
                       where));
   // platform twist about O from its DOFs: translation node [e_k; 0], terms twist_O()
   std::vector<Term> pdofs;
@@ -160,11 +188,18 @@ void attach_rigid_limb(Deck& d, const Motion& base, const Motion& tip, const Mot
   };
   for (int k = 0; k < 3; ++k) add_col(platform.translation_node, k + 1, (Vec6() << Vec3::Unit(k), Vec3::Zero()).finished());
   for (const auto& t : platform.terms) add_col(t.node, t.dof, t.twist_O());
-  const Eigen::MatrixXd H = M.inverse() * P;
+  const Mat6 Mi = Md.inverse();
+  const Eigen::MatrixXd H = Mi * P;
   for (int k = 0; k < 6; ++k) {
-    std::vector<Term> eq{{own[static_cast<std::size_t>(k)].node, own[static_cast<std::size_t>(k)].dof, 1.0}};
+    const auto& q = own[static_cast<std::size_t>(dep[static_cast<std::size_t>(k)])];
+    std::vector<Term> eq{{q.node, q.dof, 1.0}};
     for (std::size_t j = 0; j < pdofs.size(); ++j)
       eq.push_back({pdofs[j].node, pdofs[j].dof, -H(k, static_cast<Eigen::Index>(j))});
+    for (const Eigen::Index c : rest) {
+      const double g = Mi.row(k).dot(M.col(c));
+      const auto& r = own[static_cast<std::size_t>(c)];
+      eq.push_back({r.node, r.dof, g});
+    }
     d.add_equation(std::move(eq));
   }
 }

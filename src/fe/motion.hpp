@@ -46,18 +46,28 @@ Motion platform_motion(const Deck& d, const Vec3& o);
 /// (non-zero, finite, independent; at most 3 of each).
 Motion through_joint(Deck& d, const Motion& body, const stiffness::JointRotations& joint, const std::string& where);
 
+/// Motion `body` followed by every joint of a junction (through_joint per joint, each at its
+/// own point); `where` names the limb, the joints are named by their place in the chain.
+Motion through_junction(Deck& d, const Motion& body, const stiffness::Junction& junction, const std::string& where,
+                        std::size_t index, std::size_t segments);
+
+/// "at the base", "between segments k and k + 1" (1-based) or "at the platform".
+std::string junction_name(std::size_t index, std::size_t segments);
+
 /// Motion `body` followed by the limb's actuator springs: per spring a new node whose DOF 1 is
 /// the drive deflection delta (mm or rad, along the unit twist `twist_O`) with a SPRING1 of
 /// stiffness k on it (DOFs 2, 3 fixed). Its strain energy k delta^2 / 2 with delta = (w . xi)/k
 /// gives the analytic term (w_i . xi)(w_j . xi) / k. Validates k > 0 and the twist.
 Motion through_springs(Deck& d, const Motion& body, const stiffness::Limb& limb);
 
-/// Closes a limb without elastic segments: the body moved by `base` (ground + springs + base
-/// joint) is the body moved by `tip` (platform + tip joint), a rigid link. The limb's own free
-/// DOFs (the terms `base` and `tip` add to ground and `platform`) must be six independent
-/// twists; each becomes the dependent side of one equation in the platform DOFs
-/// (q = M^-1 V_O, M = [base twists, -tip twists], V_O the platform twist about O).
-/// InvalidInput naming the limb otherwise.
+/// Closes a limb without elastic segments: the body moved by `base` (ground + springs + joints)
+/// is the body moved by `tip` (platform + joints), a rigid link. The limb's own free DOFs (the
+/// terms `base` and `tip` add to ground and `platform`; M = [base twists, -tip twists]) must
+/// span the six motions. Six of them (chosen by column-pivoted QR of the scaled M) become the
+/// dependent side of one equation each, q_dep = M_dep^-1 (V_O - M_rest q_rest), V_O the
+/// platform twist about O; the rest (idle freedoms, as the spin of an S-S leg) stay free
+/// unknowns held by the carriers of their joint nodes. InvalidInput naming the limb when they
+/// free fewer than six motions.
 void attach_rigid_limb(Deck& d, const Motion& base, const Motion& tip, const Motion& platform, const std::string& where);
 
 /// A free rigid body with its own translation node at c and rotation node.

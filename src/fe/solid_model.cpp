@@ -192,15 +192,19 @@ SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, c
     }
   };
   for (const auto& limb : limbs) {
-    // ground | actuator springs | base joint | rods | tip joint | platform (as the beam model)
+    // ground | actuator springs | junction 0 | rod 1 | junction 1 | ... | junction n | platform
+    // (as the beam model)
+    const std::string where = "limb " + limb.name;
+    const auto chain = limb.joint_chain();
+    const std::size_t nseg = limb.segments.size();
     const detail::Motion sprung = detail::through_springs(d, ground, limb);
-    const detail::Motion base = detail::through_joint(d, sprung, limb.base_joint, "limb " + limb.name + " base joint");
-    const detail::Motion tip = detail::through_joint(d, platform, limb.tip_joint, "limb " + limb.name + " tip joint");
-    if (limb.segments.empty()) {
-      detail::attach_rigid_limb(d, base, tip, platform, "fe: limb " + limb.name);
+    const detail::Motion base = detail::through_junction(d, sprung, chain.front(), where, 0, nseg);
+    if (nseg == 0) {
+      detail::attach_rigid_limb(d, base, platform, platform, "fe: " + where);
       continue;
     }
-    detail::Motion prev_body = base;
+    const detail::Motion tip = detail::through_junction(d, platform, chain.back(), where, nseg, nseg);
+    detail::Motion prev_body = base;  // the body the next rod's start face hangs on
     for (std::size_t s = 0; s < limb.segments.size(); ++s) {
       const auto& seg = limb.segments[s];
       const double L = seg.length(), D = seg.section.d;
@@ -270,8 +274,10 @@ SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, c
       }
       couple(face[0], prev_body);
       if (s + 1 < limb.segments.size()) {
-        prev_body = detail::free_body(d, 0.5 * (seg.p1 + limb.segments[s + 1].p0));
-        couple(face[1], prev_body);
+        // a rigid body between the two rods, then the passive joints of their junction
+        const detail::Motion link = detail::free_body(d, 0.5 * (seg.p1 + limb.segments[s + 1].p0));
+        couple(face[1], link);
+        prev_body = detail::through_junction(d, link, chain[s + 1], where, s + 1, nseg);
       } else {
         couple(face[1], tip);
       }

@@ -1,5 +1,6 @@
 // The limbs handed to the stiffness engine at the current configuration: wrench basis about O
-// (actuation wrench first, then the constraint wrenches), beam segments, end joints, springs.
+// (actuation wrench first, then the constraint wrenches), beam segments, the passive joints per
+// junction of the chain (each at its own point), springs.
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <fmt/format.h>
@@ -14,24 +15,31 @@ namespace {
 
 bool angular_freedom(JointType t, int k) { return !(t == JointType::P || (t == JointType::C && k == 1)); }
 
-/// Adds the passive rotational freedoms of joints [j0, j1) whose point is `point` to `jr`.
-void add_rotations(const Limb& L, const LimbState& s, int j0, int j1, double tol, stiffness::JointRotations& jr) {
-  for (int j = j0; j < j1; ++j) {
-    const Joint& J = L.joints[static_cast<std::size_t>(j)];
-    if (j == L.actuated || !J.has_point()) continue;
-    if ((s.frames[static_cast<std::size_t>(j)].point - jr.point).norm() > tol) continue;  // not representable
-    bool any = false;
-    for (int k = 0; k < freedoms(J.type); ++k)
-      if (angular_freedom(J.type, k)) {
-        jr.axes.push_back(s.T.col(s.col[static_cast<std::size_t>(j)] + k).tail<3>());
-        any = true;
-      }
-    if (any) jr.type += to_string(J.type);
-  }
+/// The end of a segment, as a joint index: platform points after every joint.
+int end_index(const SegmentEnd& e, int nj) { return e.joint >= 0 ? e.joint : nj; }
+
+/// The link a segment moves with, numbered by the joint before it: the link after its nearer
+/// end joint (the `from` joint for a segment drawn from base to platform), the platform link
+/// (nj) for a segment between platform points. Junction k of the chain holds the joints j
+/// with link(segment k-1) <= j < link(segment k).
+int segment_link(const Segment& sg, int nj) {
+  return std::min(std::min(end_index(sg.from, nj), end_index(sg.to, nj)) + 1, nj);
 }
 
-/// Index used to order segments from the base: the `from` joint, platform points last.
-int segment_order(const SegmentEnd& e) { return e.joint >= 0 ? e.joint : 1 << 20; }
+/// The passive freedoms of joint j at the current configuration, at its own point.
+stiffness::JointRotations joint_freedoms(const Joint& J, const LimbState& s, int j) {
+  stiffness::JointRotations jr;
+  jr.type = to_string(J.type);
+  jr.point = s.frames[static_cast<std::size_t>(j)].point;
+  for (int k = 0; k < freedoms(J.type); ++k) {
+    const Vec6 t = s.T.col(s.col[static_cast<std::size_t>(j)] + k);
+    if (angular_freedom(J.type, k))
+      jr.axes.push_back(t.tail<3>());
+    else
+      jr.slides.push_back(t.head<3>());
+  }
+  return jr;
+}
 
 }  // namespace
 
@@ -65,8 +73,9 @@ std::vector<stiffness::Limb> stiffness_limbs(const Machine& m, const PoseData& d
     // segments, base to platform
     std::vector<const Segment*> segs;
     for (const auto& sg : L.segments) segs.push_back(&sg);
-    std::stable_sort(segs.begin(), segs.end(), [](const Segment* a, const Segment* b) {
-      return segment_order(a->from) < segment_order(b->from);
+    const int nj = static_cast<int>(L.joints.size());
+    std::stable_sort(segs.begin(), segs.end(), [nj](const Segment* a, const Segment* b) {
+      return segment_link(*a, nj) < segment_link(*b, nj);
     });
     auto end_point = [&](const SegmentEnd& e) {
       return e.joint >= 0 ? s.frames[static_cast<std::size_t>(e.joint)].point : Vec3(d.p + d.R * e.platform_point);
@@ -84,42 +93,13 @@ std::vector<stiffness::Limb> stiffness_limbs(const Machine& m, const PoseData& d
       out_limb.segments.push_back(b);
     }
 
-    // passive freedoms at the ends (for the FE model)
-    const int nj = static_cast<int>(L.joints.size());
-    const double tol = 1e-9 * Lm;
-    int base_end = -1, tip_begin = nj;  // base group: joints [0, base_end]; tip group: [tip_begin, nj)
-    if (!segs.empty()) {
-      base_end = segs.front()->from.joint;
-      tip_begin = segs.back()->to.joint >= 0 ? segs.back()->to.joint : nj;
-    } else {
-      base_end = L.actuated >= 0 ? L.actuated - 1 : nj - 1;
-      tip_begin = L.actuated >= 0 ? L.actuated + 1 : nj;
-    }
-    auto first_point = [&](int j0, int j1) {
-      for (int j = j0; j < j1; ++j)
-        if (L.joints[static_cast<std::size_t>(j)].has_point()) return j;
-      return -1;
-    };
-    if (base_end >= 0) {
-      const int jp = segs.empty() ? first_point(0, base_end + 1) : base_end;
-      if (jp >= 0) {
-        out_limb.base_joint.point = s.frames[static_cast<std::size_t>(jp)].point;
-        add_rotations(L, s, 0, base_end + 1, tol, out_limb.base_joint);
-      }
-    }
-    if (tip_begin < nj) {
-      const int jp = first_point(tip_begin, nj);
-      if (jp >= 0) {
-        out_limb.tip_joint.point = s.frames[static_cast<std::size_t>(jp)].point;
-        add_rotations(L, s, tip_begin, nj, tol, out_limb.tip_joint);
-      }
-    }
-    for (int j = 0; j < nj; ++j) {
-      const Joint& J = L.joints[static_cast<std::size_t>(j)];
-      if (j == L.actuated) continue;
-      for (int k = 0; k < freedoms(J.type); ++k)
-        if (!angular_freedom(J.type, k))
-          out_limb.base_joint.slides.push_back(s.T.col(s.col[static_cast<std::size_t>(j)] + k).head<3>());
+    // passive joints per junction of the chain (for the FE model), each at its own point
+    out_limb.junctions.resize(segs.size() + 1);
+    for (int j = 0, k = 0; j < nj; ++j) {
+      while (k < static_cast<int>(segs.size()) && segment_link(*segs[static_cast<std::size_t>(k)], nj) <= j) ++k;
+      if (j == L.actuated) continue;  // a locked drive is rigid (its spring is in `springs`)
+      out_limb.junctions[static_cast<std::size_t>(k)].push_back(
+          joint_freedoms(L.joints[static_cast<std::size_t>(j)], s, j));
     }
 
     // lumped actuator spring

@@ -1,20 +1,37 @@
 #include "pkm/stiffness/limb.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "pkm/core/error.hpp"
 
 namespace pkm::stiffness {
 
+std::vector<Junction> Limb::joint_chain() const {
+  if (!junctions.empty()) {
+    require(junctions.size() == segments.size() + 1,
+            "limb " + name + ": " + std::to_string(junctions.size()) + " joint junctions for " +
+                std::to_string(segments.size()) + " segments (expected one more junction than segments)");
+    return junctions;
+  }
+  std::vector<Junction> chain(segments.size() + 1);
+  chain.front().push_back(base_joint);
+  chain.back().push_back(tip_joint);
+  return chain;
+}
+
 Eigen::Matrix<double, 6, Eigen::Dynamic> Limb::passive_twists() const {
-  const auto n = static_cast<Eigen::Index>(base_joint.axes.size() + tip_joint.axes.size() + base_joint.slides.size() +
-                                            tip_joint.slides.size());
+  const auto chain = joint_chain();
+  Eigen::Index n = 0;
+  for (const auto& junction : chain)
+    for (const auto& j : junction) n += static_cast<Eigen::Index>(j.axes.size() + j.slides.size());
   Eigen::Matrix<double, 6, Eigen::Dynamic> T(6, n);
   Eigen::Index c = 0;
-  for (const auto& a : base_joint.axes) T.col(c++) = spatial::revolute_twist(a, base_joint.point);
-  for (const auto& a : tip_joint.axes) T.col(c++) = spatial::revolute_twist(a, tip_joint.point);
-  for (const auto& a : base_joint.slides) T.col(c++) = spatial::prismatic_twist(a);
-  for (const auto& a : tip_joint.slides) T.col(c++) = spatial::prismatic_twist(a);
+  for (const auto& junction : chain)
+    for (const auto& j : junction) {
+      for (const auto& a : j.axes) T.col(c++) = spatial::revolute_twist(a, j.point);
+      for (const auto& a : j.slides) T.col(c++) = spatial::prismatic_twist(a);
+    }
   return T;
 }
 

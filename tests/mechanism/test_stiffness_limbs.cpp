@@ -19,6 +19,22 @@
 using namespace pkm;
 namespace mech = pkm::mechanism;
 
+namespace {
+/// Rotation axes (or slides) freed by every joint of junction k of the limb's chain.
+std::size_t axes_at(const stiffness::Limb& l, std::size_t k) {
+  std::size_t n = 0;
+  const auto chain = l.joint_chain();
+  for (const auto& j : chain.at(k)) n += j.axes.size();
+  return n;
+}
+std::size_t slides_at(const stiffness::Limb& l, std::size_t k) {
+  std::size_t n = 0;
+  const auto chain = l.joint_chain();
+  for (const auto& j : chain.at(k)) n += j.slides.size();
+  return n;
+}
+}  // namespace
+
 TEST(StiffnessLimbs, StewartRigidLegsGiveKJTJ) {
   const auto g = test::stewart_geometry();
   const auto m = test::stewart(g);
@@ -119,10 +135,11 @@ TEST(StiffnessLimbs, EndJointsAndSprings) {
   ASSERT_EQ(limbs.size(), 3u);
   // UPR: U (2 axes) at the base, R (1) at the tip; PRU: R at B3, U (2) at A3; actuation wrench
   // with unit work on the actuated slide
-  EXPECT_EQ(limbs[0].base_joint.axes.size(), 2u);
-  EXPECT_EQ(limbs[0].tip_joint.axes.size(), 1u);
-  EXPECT_EQ(limbs[2].base_joint.axes.size(), 1u);
-  EXPECT_EQ(limbs[2].tip_joint.axes.size(), 2u);
+  for (int i : {0, 2}) ASSERT_EQ(limbs[static_cast<std::size_t>(i)].junctions.size(), 2u) << "limb " << i;
+  EXPECT_EQ(axes_at(limbs[0], 0), 2u);
+  EXPECT_EQ(axes_at(limbs[0], 1), 1u);
+  EXPECT_EQ(axes_at(limbs[2], 0), 1u);
+  EXPECT_EQ(axes_at(limbs[2], 1), 2u);
   for (const auto& l : limbs) {
     EXPECT_EQ(l.W_O.cols(), 3);
     EXPECT_TRUE(l.springs.empty());
@@ -150,9 +167,10 @@ TEST(StiffnessLimbs, LimbWithoutSegmentsIsRejected) {
   EXPECT_THROW((void)mech::stiffness_limbs(m, d), InvalidInput);
 }
 
-TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherAreOneJoint) {
+TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherKeepTheirAxes) {
   // the UPR limbs' base U written as two R joints whose points differ by 1e-9 mm (a file's
-  // rounding): both rotations belong to the base joint handed to the FE model, as for the U
+  // rounding): both rotations are in the base junction handed to the FE model, each R at its
+  // own point, with the U's axes
   auto m = test::upr_pru();
   const auto ref = mech::stiffness_limbs(m, mech::solve_pose(m, {0.3, -0.2, 380}));
   for (int i = 0; i < 2; ++i) {
@@ -167,12 +185,17 @@ TEST(StiffnessLimbs, EndJointsWithinRoundingOfEachOtherAreOneJoint) {
   const auto limbs = mech::stiffness_limbs(m, mech::solve_pose(m, {0.3, -0.2, 380}));
   double worst = 0;
   for (int i = 0; i < 2; ++i) {
-    const auto& a = limbs[static_cast<std::size_t>(i)].base_joint;
-    const auto& b = ref[static_cast<std::size_t>(i)].base_joint;
-    ASSERT_EQ(a.axes.size(), 2u) << "limb " << i << ": " << a.type;
-    EXPECT_EQ(a.type, "RR");
+    const auto& a = limbs[static_cast<std::size_t>(i)].junctions.at(0);
+    const auto& b = ref[static_cast<std::size_t>(i)].junctions.at(0);
+    ASSERT_EQ(a.size(), 2u) << "limb " << i;
+    ASSERT_EQ(b.size(), 1u) << "limb " << i;
+    ASSERT_EQ(b[0].axes.size(), 2u);
+    EXPECT_EQ(a[0].type + a[1].type, "RR");
+    // 1e-9 mm apart (turned with the first R); round-off of ~500 mm points is ~1e-13 mm
+    EXPECT_NEAR((a[1].point - a[0].point).norm(), 1e-9, 1e-12);
     for (int k = 0; k < 2; ++k) {
-      const double e = (a.axes[static_cast<std::size_t>(k)] - b.axes[static_cast<std::size_t>(k)]).norm();
+      ASSERT_EQ(a[static_cast<std::size_t>(k)].axes.size(), 1u);
+      const double e = (a[static_cast<std::size_t>(k)].axes[0] - b[0].axes[static_cast<std::size_t>(k)]).norm();
       // the 1e-9 mm offset may move the joint angles by ~1e-9 / 500 rad; measured 0 here
       EXPECT_LT(e, 1e-11);
       worst = std::max(worst, e);
@@ -187,9 +210,15 @@ TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
   auto m = test::stewart(test::stewart_geometry());
   const auto d = mech::solve_pose(m, {5, -3, 410, 0.02, -0.01, 0.03});
   for (const auto& l : mech::stiffness_limbs(m, d)) {
-    EXPECT_EQ(l.base_joint.axes.size(), 2u) << l.base_joint.type;
-    EXPECT_EQ(l.tip_joint.axes.size(), 3u) << l.tip_joint.type;
-    EXPECT_TRUE(l.base_joint.slides.empty());
+    // no segments: one junction with both joints, each at its own point
+    ASSERT_EQ(l.junctions.size(), 1u);
+    ASSERT_EQ(l.junctions[0].size(), 2u);
+    EXPECT_EQ(l.junctions[0][0].type, "U");
+    EXPECT_EQ(l.junctions[0][0].axes.size(), 2u);
+    EXPECT_EQ(l.junctions[0][1].type, "S");
+    EXPECT_EQ(l.junctions[0][1].axes.size(), 3u);
+    EXPECT_GT((l.junctions[0][1].point - l.junctions[0][0].point).norm(), 100.0);
+    EXPECT_EQ(slides_at(l, 0), 0u);
   }
   // the same with each base U a cylindrical joint (a 6-CPS): one rotation and one slide, both
   // along the C's axis
@@ -199,9 +228,11 @@ TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
   for (int i = 0; i < 6; ++i) {
     const auto& l = limbs[static_cast<std::size_t>(i)];
     const Vec3 axis = mech::joint_frame(m, dc, i, 0).axis;
-    ASSERT_EQ(l.base_joint.axes.size(), 1u) << l.base_joint.type;
-    ASSERT_EQ(l.base_joint.slides.size(), 1u);
-    EXPECT_NEAR(std::abs(l.base_joint.axes[0].dot(axis)), 1.0, 1e-12);
-    EXPECT_NEAR(std::abs(l.base_joint.slides[0].normalized().dot(axis)), 1.0, 1e-12);
+    const auto& c = l.junctions.at(0).at(0);
+    ASSERT_EQ(c.type, "C");
+    ASSERT_EQ(c.axes.size(), 1u);
+    ASSERT_EQ(c.slides.size(), 1u);
+    EXPECT_NEAR(std::abs(c.axes[0].dot(axis)), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(c.slides[0].normalized().dot(axis)), 1.0, 1e-12);
   }
 }

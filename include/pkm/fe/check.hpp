@@ -80,6 +80,27 @@ struct Comparison {
   double max_C_rel = 0, max_D_rel = 0;
 };
 
+/// The worst compliance entry of a comparison: C_o(row, col), row = displacement component
+/// (x y z rx ry rz), col = unit wrench (Fx Fy Fz Mx My Mz), by the scaled relative error C_rel.
+struct WorstEntry {
+  int row = 0, col = 0;
+  double fe = 0, analytic = 0, relative = 0;
+  std::string name() const;  ///< "C[rx,Fy]"
+};
+WorstEntry worst_entry(const Comparison& c);
+
+/// Default tolerance of the verdict on the scaled compliance entries (C_rel): the beam model
+/// reproduces the strain-energy compliance to the 7 digits ccx prints (worst measured on the
+/// gallery and random machines 8.6e-6), 1e-3 leaves room for hand-built decks; the solid model
+/// differs from beam theory by its modelling (end faces, tetrahedra: diagonal 0.2-1.7 %,
+/// small off-diagonal entries more), 5e-2.
+inline constexpr double default_tolerance(ModelKind m) { return m == ModelKind::beam ? 1e-3 : 5e-2; }
+
+/// Throws ToolError (exit 4) naming the worst entry, both values and its relative error when
+/// it exceeds `tol` (InvalidInput unless tol is finite and > 0): the check ran, the models
+/// disagree.
+void require_agreement(const Comparison& c, double tol);
+
 /// The analytic model first (throws PoseError at a singular pose, before any file is
 /// written), then solve(), and the relative errors.
 Comparison compare(const std::vector<stiffness::Limb>& limbs, const Vec3& o, const Vec6& W_o, const Options& opt,
