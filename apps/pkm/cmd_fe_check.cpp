@@ -55,7 +55,7 @@ void run(const Options& o) {
   const auto c = fe::compare(limbs, o_B, W, fo, staged.path("."));
   staged.commit();
   const fe::WorstEntry worst = fe::worst_entry(c);
-  const bool agrees = worst.relative <= tol;
+  const bool agrees = worst.scaled <= tol;
 
   if (o.json) {
     nlohmann::json j;
@@ -75,7 +75,9 @@ void run(const Options& o) {
     j["relative_error"] = side(c.C_rel, c.D_rel);
     j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
     j["tolerance"] = tol;
-    j["worst_entry"] = {{"name", worst.name()}, {"fe", worst.fe}, {"analytic", worst.analytic},
+    j["scaled_error"] = io::to_json(c.C_scaled);
+    j["worst_entry"] = {{"name", worst.name()},     {"fe", worst.fe},
+                        {"analytic", worst.analytic}, {"scaled_error", worst.scaled},
                         {"relative_error", worst.relative}};
     j["agrees"] = agrees;
     j["nodes"] = c.fe.nodes;
@@ -88,7 +90,8 @@ void run(const Options& o) {
     j["units"] = {{"compliance", "at o, rows/cols x y z rx ry rz: mm/N, 1/N, rad/(N*mm)"},
                   {"deformation", "dx dy dz (mm), rx ry rz (rad)"},
                   {"wrench_at_o", "N, N*mm"},
-                  {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"}};
+                  {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"},
+                  {"scaled_error", "|fe_ij - analytic_ij| / sqrt(analytic_ii analytic_jj): the verdict's measure"}};
     std::cout << j.dump(2) << "\n";
     std::cout.flush();
     fe::require_agreement(c, tol);  // exit 4 after the results
@@ -116,8 +119,8 @@ void run(const Options& o) {
                100.0 * c.D_rel(i));
   fmt::print("\nworst relative error: compliance {:.4f} %, deformation {:.4f} %\n", 100.0 * c.max_C_rel,
              100.0 * c.max_D_rel);
-  fmt::print("verdict: {} (worst compliance entry {}: relative error {:.3g}, tolerance {:.3g})\n",
-             agrees ? "agree" : "DISAGREE", worst.name(), worst.relative, tol);
+  fmt::print("verdict: {} (worst compliance entry {}: error {:.3g} of its row/column scale, tolerance {:.3g})\n",
+             agrees ? "agree" : "DISAGREE", worst.name(), worst.scaled, tol);
   std::fflush(stdout);
   fe::require_agreement(c, tol);  // exit 4 after the results
 }
@@ -139,7 +142,8 @@ const Command reg([](CLI::App& app) {
   sub->add_option("--ccx", opt->ccx, "CalculiX executable (default: $PKM_CCX, else ccx on PATH)");
   sub->add_option("--gmsh", opt->gmsh, "gmsh executable for the solid model (default: $PKM_GMSH, else gmsh on PATH)");
   sub->add_option("--tolerance", opt->tolerance,
-                  "largest accepted relative error of a compliance entry (scaled, as printed); exit 4 beyond it "
+                  "largest accepted error of a compliance entry over its row/column scale sqrt(C_ii C_jj); exit 4 "
+                  "beyond it "
                   "(default 1e-3 for the beam model, 5e-2 for the solid one)");
   sub->add_option("--threads", opt->threads, "threads for ccx (default: $OMP_NUM_THREADS, else 2)");
   sub->add_flag("--json", opt->json, "one JSON object on stdout");

@@ -159,6 +159,8 @@ Comparison compare(const std::vector<stiffness::Limb>& limbs, const Vec3& o, con
   c.C_rel = relative_error(c.fe.C_o, c.analytic.C_o);
   c.D_rel = relative_error(c.fe.D_o, c.analytic.D_o);
   c.max_C_rel = c.C_rel.maxCoeff();
+  c.C_scaled = scaled_error(c.fe.C_o, c.analytic.C_o);
+  c.max_C_scaled = c.C_scaled.maxCoeff();
   c.max_D_rel = c.D_rel.maxCoeff();
   return c;
 }
@@ -169,29 +171,46 @@ std::string WorstEntry::name() const {
   return fmt::format("C[{},{}]", rows[row], cols[col]);
 }
 
+Mat6 scaled_error(const Mat6& fe, const Mat6& ref) {
+  Mat6 e;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double den = std::sqrt(std::abs(ref(i, i) * ref(j, j)));
+      const double diff = std::abs(fe(i, j) - ref(i, j));
+      e(i, j) = den > 0 ? diff / den : diff;
+    }
+  return e;
+}
+
 WorstEntry worst_entry(const Comparison& c) {
-  WorstEntry w;
-  w.relative = -1;
-  for (int j = 0; j < 6; ++j)
+  int row = 0, col = 0;
+  double worst = -1;
+  for (int j = 0; j < 6 && !std::isnan(worst); ++j)
     for (int i = 0; i < 6; ++i)
-      if (!(c.C_rel(i, j) <= w.relative)) {  // a NaN is the worst entry
-        w.row = i;
-        w.col = j;
-        w.relative = c.C_rel(i, j);
-        if (std::isnan(w.relative)) return {i, j, c.fe.C_o(i, j), c.analytic.C_o(i, j), w.relative};
+      if (!(c.C_scaled(i, j) <= worst)) {  // a NaN is the worst entry
+        row = i;
+        col = j;
+        worst = c.C_scaled(i, j);
+        if (std::isnan(worst)) break;
       }
-  w.fe = c.fe.C_o(w.row, w.col);
-  w.analytic = c.analytic.C_o(w.row, w.col);
+  WorstEntry w;
+  w.row = row;
+  w.col = col;
+  w.fe = c.fe.C_o(row, col);
+  w.analytic = c.analytic.C_o(row, col);
+  w.scaled = worst;
+  w.relative = c.C_rel(row, col);
   return w;
 }
 
 void require_agreement(const Comparison& c, double tol) {
   require(std::isfinite(tol) && tol > 0, fmt::format("--tolerance: expected a finite number > 0, got {}", tol));
   const WorstEntry w = worst_entry(c);
-  if (w.relative <= tol) return;
+  if (w.scaled <= tol) return;
   throw ToolError(4, fmt::format("the FE ({} model) and analytic compliances disagree: {} is {:.7g} (FE) against "
-                                 "{:.7g} (analytic), relative error {:.3g} > tolerance {:.3g}",
-                                 to_string(c.fe.model), w.name(), w.fe, w.analytic, w.relative, tol));
+                                 "{:.7g} (analytic), an error of {:.3g} of its row/column scale (relative error "
+                                 "{:.3g}), beyond the tolerance {:.3g}",
+                                 to_string(c.fe.model), w.name(), w.fe, w.analytic, w.scaled, w.relative, tol));
 }
 
 }  // namespace pkm::fe

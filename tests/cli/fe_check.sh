@@ -2,6 +2,7 @@
 # pkm fe-check: exit codes and outputs. Usage: fe_check.sh <pkm> <source-dir>
 set -u
 PKM="$1"
+SRC="${2:-$(cd "$(dirname "$0")/../.." && pwd)}"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -23,6 +24,36 @@ grep -q '"model": "beam"' "$T/out" || fail "model is not beam"
 expect 0 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out "$T/case1"
 grep -q "analytic" "$T/out" || fail "no analytic column"
 grep -q "worst relative error" "$T/out" || fail "no relative errors"
+
+# the verdict: the beam model agrees with the analytic model to ccx's digits (exit 0, "agree"); a
+# tolerance it cannot meet is exit 4 naming the worst entry, with the results still printed and
+# written (the check ran)
+grep -q "^verdict: agree (worst compliance entry C\[" "$T/out" || fail "no verdict line"
+expect 4 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict"
+grep -q "^verdict: DISAGREE" "$T/out" || fail "no DISAGREE verdict on stdout"
+grep -q "worst relative error" "$T/out" || fail "results not printed with exit 4"
+grep -q "compliances disagree: C\[[a-z]*,[FM][xyz]\] is .* (FE) against .* (analytic).*beyond the tolerance 1e-12" "$T/err" \
+  || { cat "$T/err"; fail "exit 4 message does not name the worst entry, both values and the tolerance"; }
+[ -s "$T/strict/pkm_fe.dat" ] || fail "results not written with exit 4"
+expect 4 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict_json" --json
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees"] is False and j["tolerance"] == 1e-12 and j["worst_entry"]["name"].startswith("C[")' "$T/out" \
+  || fail "JSON with exit 4 lacks agrees/tolerance/worst_entry"
+expect 0 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-4 --out "$T/loose" --json
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees"] is True and j["worst_entry"]["scaled_error"] < 1e-4' "$T/out" \
+  || fail "JSON of an agreeing check"
+# bad tolerances: exit 2 before anything is written
+for tol in 0 -1e-3 nan inf abc 1e-3,2; do
+  expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance "$tol" --out "$T/badtol"
+  grep -q -- "--tolerance" "$T/err" || fail "message for --tolerance $tol does not name the flag"
+  [ ! -e "$T/badtol" ] || fail "output written for --tolerance $tol"
+done
+
+# a planar 3-RRR with passive elbows between two elastic links, and a spring-only 6-PUS (P
+# actuated with a spring, U, S, no segment): both accepted and agreeing to 1e-5
+expect 0 fe-check --machine "$SRC/tests/data/planar_3rrr.yaml" --pose x=10,y=-5,c=3 --wrench 10,20,30,1000,2000,3000 \
+  --tolerance 1e-5 --out "$T/rrr"
+expect 0 fe-check --machine "$SRC/tests/data/hexaglide_6pus.yaml" --pose x=10,y=-20,z=360,a=2,b=-1,c=3 \
+  --wrench 10,20,30,1000,2000,3000 --tolerance 1e-5 --out "$T/pus"
 
 # invalid input: exit 2, nothing written
 expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1 --out "$T/bad1"

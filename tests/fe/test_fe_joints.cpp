@@ -96,6 +96,30 @@ TEST(FeJoints, Planar3RrrBeamModelAgrees) {
   }
 }
 
+// The solid model chains the same junctions: a free rigid body between the two rods of each
+// limb, then the elbow's rotation, coupled to the rods' end faces (coarse mesh, distributing
+// faces; about 6 s). Measured: worst entry 5.9e-3 of its row/column scale (C[x,Fx]); the welded
+// elbows of the beam model were 0.64 off.
+TEST(FeJoints, Planar3RrrSolidModelFollowsTheElbows) {
+  if (!have_ccx()) GTEST_SKIP() << "ccx not found";
+  const auto m = test_machine("planar_3rrr.yaml");
+  const auto d = mech::solve_pose(m, {10, -5, 3 * units::deg});
+  fe::Options opt;
+  opt.model = fe::ModelKind::solid;
+  opt.mesh = fe::Mesh::coarse;
+  fe::Comparison c;
+  try {
+    c = fe::compare(mech::stiffness_limbs(m, d), mech::reference_point(m, d), kWrench, opt, work_dir("rrr_solid"));
+  } catch (const ToolError& e) {
+    if (e.exit_code() == 2) GTEST_SKIP() << e.what();  // no gmsh
+    throw;
+  }
+  EXPECT_LT(c.max_C_scaled, 0.01) << "fe:\n" << c.fe.C_o << "\nanalytic:\n" << c.analytic.C_o;
+  EXPECT_NO_THROW(fe::require_agreement(c, fe::default_tolerance(fe::ModelKind::solid)));
+  std::printf("planar 3-RRR, solid coarse: worst scaled entry %s %.2e\n", fe::worst_entry(c).name().c_str(),
+              c.max_C_scaled);
+}
+
 // A welded elbow (the old deck) is what the verdict must catch: the same limbs with each elbow
 // removed from its junction disagree far beyond the default tolerance, exit 4 naming the entry.
 TEST(FeJoints, WeldedElbowFailsTheVerdict) {
@@ -118,10 +142,43 @@ TEST(FeJoints, WeldedElbowFailsTheVerdict) {
     EXPECT_NE(w.find(worst.name()), std::string::npos) << w;
     EXPECT_NE(w.find("relative error"), std::string::npos) << w;
     EXPECT_NE(w.find("tolerance 0.001"), std::string::npos) << w;
-    EXPECT_EQ(worst.relative, c.max_C_rel);
+    EXPECT_EQ(worst.scaled, c.max_C_scaled);
+    EXPECT_GT(worst.scaled, 0.3);
   }
   EXPECT_THROW(fe::require_agreement(c, 0.0), InvalidInput);
   EXPECT_THROW(fe::require_agreement(c, std::nan("")), InvalidInput);
+}
+
+// The verdict's measure: |fe_ij - ref_ij| / sqrt(ref_ii ref_jj), the relative error on the
+// diagonal; a symmetry zero of the reference is measured against its row and column.
+TEST(FeJoints, ScaledErrorIsAgainstTheRowAndColumnScale) {
+  Mat6 ref = Mat6::Zero();
+  ref.diagonal() << 4, 9, 16, 1e-6, 4e-6, 9e-6;
+  ref(0, 1) = ref(1, 0) = 3;  // a coupling entry
+  Mat6 fe = ref;
+  fe(0, 0) = 4.4;        // 10 % on a diagonal entry
+  fe(2, 3) = 4e-6;       // noise on a zero: 4e-6 / sqrt(16 * 1e-6) = 1e-3
+  fe(1, 0) = 3.06;       // 2 % of the entry, 0.06 / sqrt(4 * 9) = 1e-2 of its scale
+  const Mat6 e = fe::scaled_error(fe, ref);
+  EXPECT_NEAR(e(0, 0), 0.1, 1e-14);
+  EXPECT_NEAR(e(2, 3), 1e-3, 1e-15);
+  EXPECT_NEAR(e(1, 0), 1e-2, 1e-14);
+  EXPECT_EQ(e(4, 5), 0.0);
+  // the verdict picks the worst of them, with both values
+  fe::Comparison c;
+  c.fe.C_o = fe;
+  c.analytic.C_o = ref;
+  c.C_rel = fe::relative_error(fe, ref);
+  c.C_scaled = e;
+  const auto w = fe::worst_entry(c);
+  EXPECT_EQ(w.name(), "C[x,Fx]");
+  EXPECT_EQ(w.fe, 4.4);
+  EXPECT_EQ(w.analytic, 4.0);
+  EXPECT_NO_THROW(fe::require_agreement(c, 0.11));
+  EXPECT_THROW(fe::require_agreement(c, 0.09), ToolError);
+  c.C_scaled(3, 4) = std::nan("");  // a NaN is never an agreement
+  EXPECT_EQ(fe::worst_entry(c).name(), "C[rx,My]");
+  EXPECT_THROW(fe::require_agreement(c, 1e6), ToolError);
 }
 
 // The spring-only 6-PUS (Hexaglide-like, parallel rails): P actuated with a spring, U, S, no

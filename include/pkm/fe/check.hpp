@@ -76,28 +76,37 @@ struct Comparison {
   Result fe;
   stiffness::Result analytic;
   Mat6 C_rel = Mat6::Zero();
+  Mat6 C_scaled = Mat6::Zero();  ///< scaled_error(fe.C_o, analytic.C_o)
   Vec6 D_rel = Vec6::Zero();
   double max_C_rel = 0, max_D_rel = 0;
+  double max_C_scaled = 0;
 };
 
-/// The worst compliance entry of a comparison: C_o(row, col), row = displacement component
-/// (x y z rx ry rz), col = unit wrench (Fx Fy Fz Mx My Mz), by the scaled relative error C_rel.
+/// Entry-wise error scaled by its row and column: |fe_ij - ref_ij| / sqrt(|ref_ii ref_jj|) (the
+/// diagonal: the relative error). Independent of units and of the point; an entry that is zero
+/// in the reference (a symmetry zero) is measured against the scale of its row and column, so
+/// the noise of a solid mesh there (1e-4 of the scale) is not a disagreement.
+Mat6 scaled_error(const Mat6& fe, const Mat6& ref);
+
+/// The worst compliance entry of a comparison by scaled_error: C_o(row, col), row = displacement
+/// component (x y z rx ry rz), col = unit wrench (Fx Fy Fz Mx My Mz).
 struct WorstEntry {
   int row = 0, col = 0;
-  double fe = 0, analytic = 0, relative = 0;
+  double fe = 0, analytic = 0;
+  double scaled = 0;    ///< scaled_error of the entry (the verdict's measure)
+  double relative = 0;  ///< relative_error of the entry (as printed)
   std::string name() const;  ///< "C[rx,Fy]"
 };
 WorstEntry worst_entry(const Comparison& c);
 
-/// Default tolerance of the verdict on the scaled compliance entries (C_rel): the beam model
+/// Default tolerance of the verdict on the scaled compliance entries: the beam model
 /// reproduces the strain-energy compliance to the 7 digits ccx prints (worst measured on the
-/// gallery and random machines 8.6e-6), 1e-3 leaves room for hand-built decks; the solid model
-/// differs from beam theory by its modelling (end faces, tetrahedra: diagonal 0.2-1.7 %,
-/// small off-diagonal entries more), 5e-2.
+/// gallery and random machines 6.5e-6), 1e-3 leaves room for hand-built decks; the solid model
+/// differs from beam theory by its modelling (end faces, tetrahedra: diagonal 0.2-1.7 %), 5e-2.
 inline constexpr double default_tolerance(ModelKind m) { return m == ModelKind::beam ? 1e-3 : 5e-2; }
 
-/// Throws ToolError (exit 4) naming the worst entry, both values and its relative error when
-/// it exceeds `tol` (InvalidInput unless tol is finite and > 0): the check ran, the models
+/// Throws ToolError (exit 4) naming the worst entry, both values and its scaled error when it
+/// exceeds `tol` (InvalidInput unless tol is finite and > 0): the check ran, the models
 /// disagree.
 void require_agreement(const Comparison& c, double tol);
 
