@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "pkm: design analysis of parallel and hybrid kinematic machine tools.\n"
       "Units: mm, deg, N, N*mm unless a flag says otherwise. Exit codes: 0 ok, 2 invalid input,\n"
-      "3 pose unreachable or singular (or a solver failure), 130 interrupted (SIGINT; no output written)."};
+      "3 pose unreachable or singular (or a solver failure), 4 fe-check: the FE and analytic models\n"
+      "disagree beyond --tolerance, 130 interrupted (SIGINT; no output written)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pkm 0.1.0");
   for (auto& setup : pkm::cli::registry()) setup(app);

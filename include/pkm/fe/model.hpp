@@ -6,16 +6,17 @@
 ///  - the platform is rigid: one node at o whose DOFs 1..3 are the displacement of o (mm) and
 ///    one node whose DOFs 1..3 are the platform rotation (rad); loads on them are the wrench at
 ///    o (N on the first, N*mm on the second);
-///  - every passive joint is a kinematic coupling: the limb end moves with the body it hangs
-///    on (ground or platform) plus one free scalar rotation about each axis the joint frees
-///    and one free scalar translation along each slide it frees (`base_joint` / `tip_joint`);
-///    nothing else is free, so a locked actuator is rigid;
+///  - every passive joint is a kinematic coupling at its own point, wherever it sits in the
+///    limb's chain (Limb::joint_chain(): ground | springs | junction 0 | segment 1 | junction 1
+///    | ... | junction n | platform): the body after it moves with the body before it plus one
+///    free scalar rotation about each axis the joint frees and one free scalar translation
+///    along each slide it frees; nothing else is free, so a locked actuator is rigid;
 ///  - an actuator spring (`Limb::springs`) is one more free scalar, the drive deflection along
 ///    the actuated twist, with a SPRING1 of stiffness k on it, placed between the ground and
 ///    the base joint (anything rigid in series gives the same limb compliance);
 ///  - whatever lies between joint centres and elastic segments is rigid; a limb with springs
-///    and no segments is a rigid link (its springs and joints must free six independent
-///    motions, InvalidInput naming the limb otherwise);
+///    and no segments is a rigid link (its springs and joints must span the six motions;
+///    idle freedoms beyond six are allowed; InvalidInput naming the limb otherwise);
 ///  - load steps: six unit wrenches at o (1 N along x, y, z, 1 N*mm about x, y, z), which give
 ///    the six compliance columns, then the user's wrench.
 #include <string>
