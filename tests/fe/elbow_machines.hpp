@@ -5,7 +5,8 @@
 //  - spatial 3-RRS: revolute drives at the base, passive R elbows parallel to them, S on the
 //    platform (the 3-RPS with its P replaced by an elbow);
 //  - 6-R*XY: a revolute drive with a crank, an elbow X and a platform joint Y, per leg one of
-//    U-S, S-U or C-S (the C's axis at right angles to the rod, so the drive still moves it).
+//    U-S, S-U, C-S (the C's axis at right angles to the rod, so the drive still moves it) or
+//    S-S (the rod's spin about its axis is an idle freedom).
 // Sections, materials and drive springs are random; each machine comes from its own seed.
 #include <cmath>
 #include <cstdint>
@@ -21,7 +22,7 @@ namespace pkm::test {
 
 enum class ElbowFamily { rrr3_planar, rrs3, rxy6 };
 inline const char* to_string(ElbowFamily f) {
-  return f == ElbowFamily::rrr3_planar ? "planar 3-RRR" : f == ElbowFamily::rrs3 ? "3-RRS" : "6-R(US|SU|CS)";
+  return f == ElbowFamily::rrr3_planar ? "planar 3-RRR" : f == ElbowFamily::rrs3 ? "3-RRS" : "6-R(US|SU|CS|SS)";
 }
 
 struct ElbowMachine {
@@ -130,7 +131,8 @@ inline ElbowMachine random_rrs3(std::uint32_t seed) {
 
 /// 6-R*XY on a semi-regular hexapod layout (tests/mechanism/random_machines.hpp): a revolute
 /// drive at b_i with a horizontal tangential axis, a radial crank to the elbow c_i, a rod to the
-/// platform joint; per leg U-S, S-U or C-S (U axes and the C axis at right angles to the rod).
+/// platform joint; per leg U-S, S-U, C-S or S-S (U axes and the C axis at right angles to the
+/// rod).
 inline ElbowMachine random_rxy6(std::uint32_t seed) {
   using namespace elbow_detail;
   std::mt19937 g(seed);
@@ -149,7 +151,7 @@ inline ElbowMachine random_rxy6(std::uint32_t seed) {
     const Vec3 u = Vec3(G.b[i].x(), G.b[i].y(), 0).normalized(), tang = Vec3::UnitZ().cross(u);
     const Vec3 B = G.b[i], C = B + lc * u, A = G.a_P[i] + Vec3(0, 0, G.z0);
     const Vec3 e = (A - C).normalized();
-    const int kind = std::uniform_int_distribution<int>(0, 2)(g);  // 0: U-S, 1: S-U, 2: C-S
+    const int kind = std::uniform_int_distribution<int>(0, 3)(g);  // 0: U-S, 1: S-U, 2: C-S, 3: S-S
     const Vec3 a1 = normal_to(g, e), a2 = e.cross(a1);
     s += fmt::format("  - name: leg{}\n    joints:\n", i + 1);
     s += fmt::format("      - {{name: B{}, type: R, at: {}, axis: {}, actuated: true{}}}\n", i + 1, vec(B), vec(tang),
@@ -160,8 +162,11 @@ inline ElbowMachine random_rxy6(std::uint32_t seed) {
     } else if (kind == 1) {
       s += fmt::format("      - {{name: E{}, type: S, at: {}}}\n", i + 1, vec(C));
       s += fmt::format("      - {{name: A{}, type: U, at: {}, axes: [{}, {}]}}\n", i + 1, vec(A), vec(a1), vec(a2));
-    } else {
+    } else if (kind == 2) {
       s += fmt::format("      - {{name: E{}, type: C, at: {}, axis: {}}}\n", i + 1, vec(C), vec(a1));
+      s += fmt::format("      - {{name: A{}, type: S, at: {}}}\n", i + 1, vec(A));
+    } else {
+      s += fmt::format("      - {{name: E{}, type: S, at: {}}}\n", i + 1, vec(C));
       s += fmt::format("      - {{name: A{}, type: S, at: {}}}\n", i + 1, vec(A));
     }
     s += segments(g, fmt::format("B{}", i + 1), fmt::format("E{}", i + 1), fmt::format("A{}", i + 1), d);

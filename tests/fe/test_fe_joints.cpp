@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
+#include <string>
 
 #include "fe/elbow_machines.hpp"
 #include "pkm/core/error.hpp"
@@ -228,11 +230,12 @@ TEST(FeJoints, SpringOnlyLegWithAnIdleSpinAgrees) {
 
 // The property test: random machines whose limbs have passive R, U, S or C joints between two
 // elastic segments (tests/fe/elbow_machines.hpp), one random pose each, random sections and
-// drive springs. Measured worst over the 9 machines: C_o 6.4e-6 (3-RRS seed 16110), D_o 5.7e-6
+// drive springs; every elbow type appears. Measured worst over the 9 machines: C_o 6.4e-6 (3-RRS seed 16110), D_o 5.7e-6
 // (planar 3-RRR seed 16102): small entries read from ccx's 7 digits.
 TEST(FeJoints, RandomElbowMachinesBeamModelAgrees) {
   if (!have_ccx()) GTEST_SKIP() << "ccx not found";
   double worst_C = 0, worst_D = 0;
+  std::set<std::string> elbow_types;
   for (int f = 0; f < 3; ++f)
     for (std::uint32_t k = 0; k < 3; ++k) {
       const auto file = test::random_elbow_machine(static_cast<test::ElbowFamily>(f), 16100u + 10u * f + k);
@@ -247,6 +250,7 @@ TEST(FeJoints, RandomElbowMachinesBeamModelAgrees) {
         elbows += l.junctions[1].size();
       }
       EXPECT_EQ(elbows, limbs.size()) << file.describe();
+      for (const auto& l : limbs) elbow_types.insert(l.junctions[1][0].type);
       const auto c = fe::compare(limbs, mech::reference_point(m, d), kWrench, {},
                                  work_dir(fmt::format("random_{}_{}", f, k)));
       EXPECT_LT(c.max_C_rel, kFeBeamAgreement) << "C_o\nfe:\n" << c.fe.C_o << "\nanalytic:\n" << c.analytic.C_o << "\n"
@@ -259,4 +263,5 @@ TEST(FeJoints, RandomElbowMachinesBeamModelAgrees) {
                   c.max_C_rel, c.max_D_rel);
     }
   std::printf("random elbow machines: worst C_o %.2e, D_o %.2e\n", worst_C, worst_D);
+  EXPECT_EQ(elbow_types, (std::set<std::string>{"R", "U", "S", "C"}));
 }
