@@ -180,10 +180,9 @@ void attach_rigid_limb(Deck& d, const Motion& base, const Motion& tip, const Mot
                       where));
   // platform twist about O from its DOFs: translation node [e_k; 0], terms twist_O()
   std::vector<Term> pdofs;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> P(6, 0);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> P(6, static_cast<Eigen::Index>(3 + platform.terms.size()));
   auto add_col = [&](int node, int dof, const Vec6& col) {
-    P.conservativeResize(6, P.cols() + 1);
-    P.col(P.cols() - 1) = col;
+    P.col(static_cast<Eigen::Index>(pdofs.size())) = col;
     pdofs.push_back({node, dof, 0.0});
   };
   for (int k = 0; k < 3; ++k) add_col(platform.translation_node, k + 1, (Vec6() << Vec3::Unit(k), Vec3::Zero()).finished());
