@@ -14,7 +14,7 @@ expect_exit 0 '6 passed, 0 failed' python3 "$TMP/spec/conformance.py" "$PKM"
 
 # the gallery: every built-in machine loads, passes the mobility check and draws
 expect_exit 0 'tricept' "$PKM" machine list
-for m in 2upr-pru 3-prs 3ptt-2r exechon stewart tricept; do
+for m in 2upr-pru 3-prs 3ptt-2r exechon stewart tricept 3-rrr hexaglide; do
   expect_exit 0 'mobility: 6 - rank' "$PKM" machine check "$m" --png "$TMP/$m.png"
   [ -s "$TMP/$m.png" ] && head -c 8 "$TMP/$m.png" | grep -q PNG || { echo "FAIL: no PNG drawing for $m"; fails=$((fails+1)); }
   expect_exit 0 'mobility' "$PKM" machine check "$SRC/machines/$m.yaml" --no-figure

@@ -68,7 +68,7 @@ TEST_P(FeGallery, AnalyticEqualsBeamModelAtTwoPoses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Gallery, FeGallery,
-                         ::testing::Values("2upr-pru", "3-prs", "3ptt-2r", "exechon", "stewart", "tricept"),
+                         ::testing::Values("2upr-pru", "3-prs", "3ptt-2r", "exechon", "stewart", "tricept", "3-rrr", "hexaglide"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& ch : n)
