@@ -17,6 +17,10 @@
 # - legs: steel tubes 80 x 10 mm from the R centre to the S centre (the slider and platform rigid).
 # - the stiffness reference point o is the platform centre (set `point` to the tool tip for a
 #   spindle: [0, 0, tool_length] in the platform frame).
+# - joint limits (this file's choice, plausible for such a head; the sources give none): slider
+#   depth 50..600 mm (a 550 mm stroke), R joints +-30 deg, S joints a 60 deg cone about the leg
+#   at home. Over the ranges the sliders move 103..533 mm, the R joints -7.6..2.5 deg and the S
+#   joints at most 49 deg; a pose that needs more is status `limit`.
 format: pkm-machine/1
 name: 3-PRS head
 description: >-
@@ -51,23 +55,23 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: leg1
     joints:
-      - {name: P1, type: P, axis: [0, 0, 1], actuated: true, offset: s0}
-      - {name: R1, type: R, at: [rb, 0, s0], axis: [0, 1, 0]}
-      - {name: S1, type: S, at: [rp, 0, z0]}
+      - {name: P1, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
+      - {name: R1, type: R, limits: [-30, 30], at: [rb, 0, s0], axis: [0, 1, 0]}
+      - {name: S1, type: S, limits: {axis: ["rp - rb", 0, h], cone: 60}, at: [rp, 0, z0]}
     segments:
       - {from: R1, to: S1, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg2
     joints:
-      - {name: P2, type: P, axis: [0, 0, 1], actuated: true, offset: s0}
-      - {name: R2, type: R, at: ["rb*c2", "rb*s2", s0], axis: ["-s2", c2, 0]}
-      - {name: S2, type: S, at: ["rp*c2", "rp*s2", z0]}
+      - {name: P2, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
+      - {name: R2, type: R, limits: [-30, 30], at: ["rb*c2", "rb*s2", s0], axis: ["-s2", c2, 0]}
+      - {name: S2, type: S, limits: {axis: ["(rp - rb)*c2", "(rp - rb)*s2", h], cone: 60}, at: ["rp*c2", "rp*s2", z0]}
     segments:
       - {from: R2, to: S2, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg3
     joints:
-      - {name: P3, type: P, axis: [0, 0, 1], actuated: true, offset: s0}
-      - {name: R3, type: R, at: ["rb*c2", "-rb*s2", s0], axis: [s2, c2, 0]}
-      - {name: S3, type: S, at: ["rp*c2", "-rp*s2", z0]}
+      - {name: P3, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
+      - {name: R3, type: R, limits: [-30, 30], at: ["rb*c2", "-rb*s2", s0], axis: [s2, c2, 0]}
+      - {name: S3, type: S, limits: {axis: ["(rp - rb)*c2", "-(rp - rb)*s2", h], cone: 60}, at: ["rp*c2", "-rp*s2", z0]}
     segments:
       - {from: R3, to: S3, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
 gravity: [0, 0, 9.81]   # z points down

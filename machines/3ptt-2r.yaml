@@ -35,6 +35,14 @@
 #   rod's COM only translates (the saddle and platform do not rotate), so this body's kinetic
 #   energy equals the two rods'. Platform = point mass at p. H1, H2 as in the dedicated model
 #   (COMs and principal inertias in R1, R2 = B's axes at home).
+# - Joint limits (Table 1): the saddle stroke of 850 mm, placed at saddle heights 200..1050 mm
+#   (the paper gives the length, not the placement; this one holds home, 852.8 mm, and the
+#   saddle heights over the file's ranges, 579..992 mm); the Hooke joints' 90 deg bend limit
+#   (the link's tilt from the vertical, docs/3ptt-2r.md) as +-45 deg on each angle of every U
+#   from home: the link is 23.8 deg from the vertical at home, so inside this box its tilt stays
+#   below 23.8 + 45 sqrt(2) = 87.4 deg (the box is inside the bend cone; over the ranges the U
+#   angles reach 32 deg). The rods' ball ends are U joints in this reading (see above), so the
+#   ball-joint angle limit is this one.
 format: pkm-machine/1
 name: 3PTT-2R
 description: >-
@@ -73,6 +81,9 @@ parameters:
   E: 210000               # MPa, steel rods
   G: 80000                # MPa
   link_spacing: 120       # mm, the two rods of a leg along t_i (the dedicated model's; stiffness only)
+  stroke: 850             # mm, saddle stroke (Table 1)
+  stroke_min: 200         # mm, lowest saddle height (this file's placement of the stroke, see above)
+  hooke: 45               # deg, each angle of a Hooke joint from home (inside the 90 deg bend, see above)
   # mm^4, torsion constant of a leg: the parallelogram's resistance to turning, the two rods'
   # axial stiffness at their spacing, E A_rod w^2 / 2 as G J (see the note above)
   leg_J: "pi*link_radius^2 * link_spacing^2 * E / (2*G)"
@@ -105,9 +116,11 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c1", "screw_radius*s1", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U1a
         type: U
+        limits: [[-hooke, hooke], [-hooke, hooke]]
         at: ["r_B*c1", "r_B*s1", s_h]
         axes: [["-s1", c1, 0], ["-nz*c1", "-nz*s1", nr]]
         body:
@@ -115,7 +128,7 @@ limbs:
           com: ["(r_B + platform_radius)/2*c1", "(r_B + platform_radius)/2*s1", "z0 + h_leg/2"]
           inertia: ["2*rod_It - dI*(nr*c1)^2", "2*rod_It - dI*(nr*s1)^2", "2*rod_It - dI*nz^2",
                     "dI*nr^2*c1*s1", "dI*nr*c1*nz", "dI*nr*s1*nz"]
-      - {name: U1b, type: U, at: ["platform_radius*c1", "platform_radius*s1", z0], axes: [["-nz*c1", "-nz*s1", nr], ["-s1", c1, 0]]}
+      - {name: U1b, type: U, limits: [[-hooke, hooke], [-hooke, hooke]], at: ["platform_radius*c1", "platform_radius*s1", z0], axes: [["-nz*c1", "-nz*s1", nr], ["-s1", c1, 0]]}
     segments:
       - from: U1a
         to: U1b
@@ -128,9 +141,11 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c2", "screw_radius*s2", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U2a
         type: U
+        limits: [[-hooke, hooke], [-hooke, hooke]]
         at: ["r_B*c2", "r_B*s2", s_h]
         axes: [["-s2", c2, 0], ["-nz*c2", "-nz*s2", nr]]
         body:
@@ -138,7 +153,7 @@ limbs:
           com: ["(r_B + platform_radius)/2*c2", "(r_B + platform_radius)/2*s2", "z0 + h_leg/2"]
           inertia: ["2*rod_It - dI*(nr*c2)^2", "2*rod_It - dI*(nr*s2)^2", "2*rod_It - dI*nz^2",
                     "dI*nr^2*c2*s2", "dI*nr*c2*nz", "dI*nr*s2*nz"]
-      - {name: U2b, type: U, at: ["platform_radius*c2", "platform_radius*s2", z0], axes: [["-nz*c2", "-nz*s2", nr], ["-s2", c2, 0]]}
+      - {name: U2b, type: U, limits: [[-hooke, hooke], [-hooke, hooke]], at: ["platform_radius*c2", "platform_radius*s2", z0], axes: [["-nz*c2", "-nz*s2", nr], ["-s2", c2, 0]]}
     segments:
       - from: U2a
         to: U2b
@@ -151,9 +166,11 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c3", "screw_radius*s3", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U3a
         type: U
+        limits: [[-hooke, hooke], [-hooke, hooke]]
         at: ["r_B*c3", "r_B*s3", s_h]
         axes: [["-s3", c3, 0], ["-nz*c3", "-nz*s3", nr]]
         body:
@@ -161,7 +178,7 @@ limbs:
           com: ["(r_B + platform_radius)/2*c3", "(r_B + platform_radius)/2*s3", "z0 + h_leg/2"]
           inertia: ["2*rod_It - dI*(nr*c3)^2", "2*rod_It - dI*(nr*s3)^2", "2*rod_It - dI*nz^2",
                     "dI*nr^2*c3*s3", "dI*nr*c3*nz", "dI*nr*s3*nz"]
-      - {name: U3b, type: U, at: ["platform_radius*c3", "platform_radius*s3", z0], axes: [["-nz*c3", "-nz*s3", nr], ["-s3", c3, 0]]}
+      - {name: U3b, type: U, limits: [[-hooke, hooke], [-hooke, hooke]], at: ["platform_radius*c3", "platform_radius*s3", z0], axes: [["-nz*c3", "-nz*s3", nr], ["-s3", c3, 0]]}
     segments:
       - from: U3a
         to: U3b

@@ -18,6 +18,10 @@
 # - each limb one steel tube 100 x 10 mm from its base joint centre to its platform joint centre
 #   (in the machine the legs slide through the base joints: the elastic length is the current
 #   base-to-platform distance). Joints, base and platform rigid.
+# - joint limits (this file's choice, plausible; the sources give none): leg strokes 650..1550 mm,
+#   R joints +-30 deg, U joints +-40 deg on each angle, the S joint of limb 2 a 45 deg cone about
+#   the leg at home. Over the ranges the legs run 739..1454 mm, the R joints -10..10 deg, the U
+#   joints -34..34 deg.
 # - rotation R = R_y(b) R_x(a) R_z(c): b first, about the fixed line B1B3 (the plane of limbs 1
 #   and 3 turns about it), then a about the turned x axis.
 format: pkm-machine/1
@@ -49,23 +53,23 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: upr1
     joints:
-      - {name: U1, type: U, at: [0, b13, 0], axes: [[0, 1, 0], [1, 0, 0]]}
-      - {name: P1, type: P, axis: [0, "a13 - b13", z0], actuated: true, offset: "hypot(b13 - a13, z0)"}
-      - {name: R1, type: R, at: [0, a13, z0], axis: [1, 0, 0]}
+      - {name: U1, type: U, limits: [[-40, 40], [-40, 40]], at: [0, b13, 0], axes: [[0, 1, 0], [1, 0, 0]]}
+      - {name: P1, type: P, limits: [650, 1550], axis: [0, "a13 - b13", z0], actuated: true, offset: "hypot(b13 - a13, z0)"}
+      - {name: R1, type: R, limits: [-30, 30], at: [0, a13, z0], axis: [1, 0, 0]}
     segments:
       - {from: U1, to: R1, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: spr2
     joints:
-      - {name: S2, type: S, at: ["-b2", 0, 0]}
-      - {name: P2, type: P, axis: ["b2 - a2", 0, z0], actuated: true, offset: "hypot(b2 - a2, z0)"}
-      - {name: R2, type: R, at: ["-a2", 0, z0], axis: [0, 1, 0]}
+      - {name: S2, type: S, limits: {axis: ["b2 - a2", 0, z0], cone: 45}, at: ["-b2", 0, 0]}
+      - {name: P2, type: P, limits: [650, 1550], axis: ["b2 - a2", 0, z0], actuated: true, offset: "hypot(b2 - a2, z0)"}
+      - {name: R2, type: R, limits: [-30, 30], at: ["-a2", 0, z0], axis: [0, 1, 0]}
     segments:
       - {from: S2, to: R2, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: upr3
     joints:
-      - {name: U3, type: U, at: [0, "-b13", 0], axes: [[0, 1, 0], [1, 0, 0]]}
-      - {name: P3, type: P, axis: [0, "b13 - a13", z0], actuated: true, offset: "hypot(b13 - a13, z0)"}
-      - {name: R3, type: R, at: [0, "-a13", z0], axis: [1, 0, 0]}
+      - {name: U3, type: U, limits: [[-40, 40], [-40, 40]], at: [0, "-b13", 0], axes: [[0, 1, 0], [1, 0, 0]]}
+      - {name: P3, type: P, limits: [650, 1550], axis: [0, "b13 - a13", z0], actuated: true, offset: "hypot(b13 - a13, z0)"}
+      - {name: R3, type: R, limits: [-30, 30], at: [0, "-a13", z0], axis: [1, 0, 0]}
     segments:
       - {from: U3, to: R3, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
 gravity: [0, 0, 9.81]   # z points down

@@ -20,6 +20,9 @@
 # circle, then radial (both in the base plane). Legs: steel tubes 60 x 5 mm from the U centre to
 # the S centre; joints, base and platform rigid; no actuator springs (add `stiffness:` to a P to
 # model the drive).
+# Joint limits (this file's choice, plausible; the source gives none): leg strokes 450..1100 mm,
+# U joints +-35 deg on each angle, S joints a 60 deg cone about the leg at home. Over the ranges
+# the legs run 505..1052 mm, the U joints -22..22 deg, the S joints at most 49 deg.
 format: pkm-machine/1
 name: Stewart-Gough 6-UPS
 description: >-
@@ -68,44 +71,44 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: leg1
     joints:
-      - {name: U1, type: U, at: ["rb*cos(phb1*deg)", "rb*sin(phb1*deg)", 0], axes: [["-sin(phb1*deg)", "cos(phb1*deg)", 0], ["cos(phb1*deg)", "sin(phb1*deg)", 0]]}
-      - {name: P1, type: P, axis: ["rp*cos(php1*deg) - rb*cos(phb1*deg)", "rp*sin(php1*deg) - rb*sin(phb1*deg)", z0], actuated: true, offset: len1}
-      - {name: S1, type: S, at: ["rp*cos(php1*deg)", "rp*sin(php1*deg)", z0]}
+      - {name: U1, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb1*deg)", "rb*sin(phb1*deg)", 0], axes: [["-sin(phb1*deg)", "cos(phb1*deg)", 0], ["cos(phb1*deg)", "sin(phb1*deg)", 0]]}
+      - {name: P1, type: P, limits: [450, 1100], axis: ["rp*cos(php1*deg) - rb*cos(phb1*deg)", "rp*sin(php1*deg) - rb*sin(phb1*deg)", z0], actuated: true, offset: len1}
+      - {name: S1, type: S, limits: {axis: ["rp*cos(php1*deg) - rb*cos(phb1*deg)", "rp*sin(php1*deg) - rb*sin(phb1*deg)", z0], cone: 60}, at: ["rp*cos(php1*deg)", "rp*sin(php1*deg)", z0]}
     segments:
       - {from: U1, to: S1, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg2
     joints:
-      - {name: U2, type: U, at: ["rb*cos(phb2*deg)", "rb*sin(phb2*deg)", 0], axes: [["-sin(phb2*deg)", "cos(phb2*deg)", 0], ["cos(phb2*deg)", "sin(phb2*deg)", 0]]}
-      - {name: P2, type: P, axis: ["rp*cos(php2*deg) - rb*cos(phb2*deg)", "rp*sin(php2*deg) - rb*sin(phb2*deg)", z0], actuated: true, offset: len2}
-      - {name: S2, type: S, at: ["rp*cos(php2*deg)", "rp*sin(php2*deg)", z0]}
+      - {name: U2, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb2*deg)", "rb*sin(phb2*deg)", 0], axes: [["-sin(phb2*deg)", "cos(phb2*deg)", 0], ["cos(phb2*deg)", "sin(phb2*deg)", 0]]}
+      - {name: P2, type: P, limits: [450, 1100], axis: ["rp*cos(php2*deg) - rb*cos(phb2*deg)", "rp*sin(php2*deg) - rb*sin(phb2*deg)", z0], actuated: true, offset: len2}
+      - {name: S2, type: S, limits: {axis: ["rp*cos(php2*deg) - rb*cos(phb2*deg)", "rp*sin(php2*deg) - rb*sin(phb2*deg)", z0], cone: 60}, at: ["rp*cos(php2*deg)", "rp*sin(php2*deg)", z0]}
     segments:
       - {from: U2, to: S2, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg3
     joints:
-      - {name: U3, type: U, at: ["rb*cos(phb3*deg)", "rb*sin(phb3*deg)", 0], axes: [["-sin(phb3*deg)", "cos(phb3*deg)", 0], ["cos(phb3*deg)", "sin(phb3*deg)", 0]]}
-      - {name: P3, type: P, axis: ["rp*cos(php3*deg) - rb*cos(phb3*deg)", "rp*sin(php3*deg) - rb*sin(phb3*deg)", z0], actuated: true, offset: len3}
-      - {name: S3, type: S, at: ["rp*cos(php3*deg)", "rp*sin(php3*deg)", z0]}
+      - {name: U3, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb3*deg)", "rb*sin(phb3*deg)", 0], axes: [["-sin(phb3*deg)", "cos(phb3*deg)", 0], ["cos(phb3*deg)", "sin(phb3*deg)", 0]]}
+      - {name: P3, type: P, limits: [450, 1100], axis: ["rp*cos(php3*deg) - rb*cos(phb3*deg)", "rp*sin(php3*deg) - rb*sin(phb3*deg)", z0], actuated: true, offset: len3}
+      - {name: S3, type: S, limits: {axis: ["rp*cos(php3*deg) - rb*cos(phb3*deg)", "rp*sin(php3*deg) - rb*sin(phb3*deg)", z0], cone: 60}, at: ["rp*cos(php3*deg)", "rp*sin(php3*deg)", z0]}
     segments:
       - {from: U3, to: S3, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg4
     joints:
-      - {name: U4, type: U, at: ["rb*cos(phb4*deg)", "rb*sin(phb4*deg)", 0], axes: [["-sin(phb4*deg)", "cos(phb4*deg)", 0], ["cos(phb4*deg)", "sin(phb4*deg)", 0]]}
-      - {name: P4, type: P, axis: ["rp*cos(php4*deg) - rb*cos(phb4*deg)", "rp*sin(php4*deg) - rb*sin(phb4*deg)", z0], actuated: true, offset: len4}
-      - {name: S4, type: S, at: ["rp*cos(php4*deg)", "rp*sin(php4*deg)", z0]}
+      - {name: U4, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb4*deg)", "rb*sin(phb4*deg)", 0], axes: [["-sin(phb4*deg)", "cos(phb4*deg)", 0], ["cos(phb4*deg)", "sin(phb4*deg)", 0]]}
+      - {name: P4, type: P, limits: [450, 1100], axis: ["rp*cos(php4*deg) - rb*cos(phb4*deg)", "rp*sin(php4*deg) - rb*sin(phb4*deg)", z0], actuated: true, offset: len4}
+      - {name: S4, type: S, limits: {axis: ["rp*cos(php4*deg) - rb*cos(phb4*deg)", "rp*sin(php4*deg) - rb*sin(phb4*deg)", z0], cone: 60}, at: ["rp*cos(php4*deg)", "rp*sin(php4*deg)", z0]}
     segments:
       - {from: U4, to: S4, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg5
     joints:
-      - {name: U5, type: U, at: ["rb*cos(phb5*deg)", "rb*sin(phb5*deg)", 0], axes: [["-sin(phb5*deg)", "cos(phb5*deg)", 0], ["cos(phb5*deg)", "sin(phb5*deg)", 0]]}
-      - {name: P5, type: P, axis: ["rp*cos(php5*deg) - rb*cos(phb5*deg)", "rp*sin(php5*deg) - rb*sin(phb5*deg)", z0], actuated: true, offset: len5}
-      - {name: S5, type: S, at: ["rp*cos(php5*deg)", "rp*sin(php5*deg)", z0]}
+      - {name: U5, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb5*deg)", "rb*sin(phb5*deg)", 0], axes: [["-sin(phb5*deg)", "cos(phb5*deg)", 0], ["cos(phb5*deg)", "sin(phb5*deg)", 0]]}
+      - {name: P5, type: P, limits: [450, 1100], axis: ["rp*cos(php5*deg) - rb*cos(phb5*deg)", "rp*sin(php5*deg) - rb*sin(phb5*deg)", z0], actuated: true, offset: len5}
+      - {name: S5, type: S, limits: {axis: ["rp*cos(php5*deg) - rb*cos(phb5*deg)", "rp*sin(php5*deg) - rb*sin(phb5*deg)", z0], cone: 60}, at: ["rp*cos(php5*deg)", "rp*sin(php5*deg)", z0]}
     segments:
       - {from: U5, to: S5, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg6
     joints:
-      - {name: U6, type: U, at: ["rb*cos(phb6*deg)", "rb*sin(phb6*deg)", 0], axes: [["-sin(phb6*deg)", "cos(phb6*deg)", 0], ["cos(phb6*deg)", "sin(phb6*deg)", 0]]}
-      - {name: P6, type: P, axis: ["rp*cos(php6*deg) - rb*cos(phb6*deg)", "rp*sin(php6*deg) - rb*sin(phb6*deg)", z0], actuated: true, offset: len6}
-      - {name: S6, type: S, at: ["rp*cos(php6*deg)", "rp*sin(php6*deg)", z0]}
+      - {name: U6, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*cos(phb6*deg)", "rb*sin(phb6*deg)", 0], axes: [["-sin(phb6*deg)", "cos(phb6*deg)", 0], ["cos(phb6*deg)", "sin(phb6*deg)", 0]]}
+      - {name: P6, type: P, limits: [450, 1100], axis: ["rp*cos(php6*deg) - rb*cos(phb6*deg)", "rp*sin(php6*deg) - rb*sin(phb6*deg)", z0], actuated: true, offset: len6}
+      - {name: S6, type: S, limits: {axis: ["rp*cos(php6*deg) - rb*cos(phb6*deg)", "rp*sin(php6*deg) - rb*sin(phb6*deg)", z0], cone: 60}, at: ["rp*cos(php6*deg)", "rp*sin(php6*deg)", z0]}
     segments:
       - {from: U6, to: S6, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
 gravity: [0, 0, -9.81]

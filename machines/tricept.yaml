@@ -21,6 +21,11 @@
 # - sections: actuated legs steel tubes 90 x 10 mm from the U centre to the S centre; central tube
 #   180 x 12 mm from the central U centre to the platform origin (its elastic length is the
 #   current distance; the part above the U carries no load). Joints, base and platform rigid.
+# - joint limits (this file's choice, plausible; the sources give none): actuated legs 750..1500
+#   mm, the central tube's slide -200..400 mm from home, the central U +-30 deg and the leg U
+#   joints +-35 deg on each angle, the S joints a 30 deg cone about the leg at home. Over the
+#   ranges the legs run 842..1413 mm, the slide -100..273 mm, the U joints -26..26 deg, the S
+#   joints at most 4.2 deg.
 format: pkm-machine/1
 name: Tricept 3UPS-UP
 description: >-
@@ -55,29 +60,29 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: leg1
     joints:
-      - {name: U1, type: U, at: [rb, 0, 0], axes: [[0, 1, 0], [1, 0, 0]]}
-      - {name: P1, type: P, axis: ["rp - rb", 0, z0], actuated: true, offset: leg0}
-      - {name: S1, type: S, at: [rp, 0, z0]}
+      - {name: U1, type: U, limits: [[-35, 35], [-35, 35]], at: [rb, 0, 0], axes: [[0, 1, 0], [1, 0, 0]]}
+      - {name: P1, type: P, limits: [750, 1500], axis: ["rp - rb", 0, z0], actuated: true, offset: leg0}
+      - {name: S1, type: S, limits: {axis: ["rp - rb", 0, z0], cone: 30}, at: [rp, 0, z0]}
     segments:
       - {from: U1, to: S1, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg2
     joints:
-      - {name: U2, type: U, at: ["rb*c2", "rb*s2", 0], axes: [["-s2", c2, 0], [c2, s2, 0]]}
-      - {name: P2, type: P, axis: ["(rp - rb)*c2", "(rp - rb)*s2", z0], actuated: true, offset: leg0}
-      - {name: S2, type: S, at: ["rp*c2", "rp*s2", z0]}
+      - {name: U2, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*c2", "rb*s2", 0], axes: [["-s2", c2, 0], [c2, s2, 0]]}
+      - {name: P2, type: P, limits: [750, 1500], axis: ["(rp - rb)*c2", "(rp - rb)*s2", z0], actuated: true, offset: leg0}
+      - {name: S2, type: S, limits: {axis: ["(rp - rb)*c2", "(rp - rb)*s2", z0], cone: 30}, at: ["rp*c2", "rp*s2", z0]}
     segments:
       - {from: U2, to: S2, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg3
     joints:
-      - {name: U3, type: U, at: ["rb*c2", "-rb*s2", 0], axes: [[s2, c2, 0], [c2, "-s2", 0]]}
-      - {name: P3, type: P, axis: ["(rp - rb)*c2", "-(rp - rb)*s2", z0], actuated: true, offset: leg0}
-      - {name: S3, type: S, at: ["rp*c2", "-rp*s2", z0]}
+      - {name: U3, type: U, limits: [[-35, 35], [-35, 35]], at: ["rb*c2", "-rb*s2", 0], axes: [[s2, c2, 0], [c2, "-s2", 0]]}
+      - {name: P3, type: P, limits: [750, 1500], axis: ["(rp - rb)*c2", "-(rp - rb)*s2", z0], actuated: true, offset: leg0}
+      - {name: S3, type: S, limits: {axis: ["(rp - rb)*c2", "-(rp - rb)*s2", z0], cone: 30}, at: ["rp*c2", "-rp*s2", z0]}
     segments:
       - {from: U3, to: S3, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: central
     joints:
-      - {name: U0, type: U, at: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0]]}
-      - {name: P0, type: P, axis: [0, 0, 1]}                 # passive: the tube slides in the U
+      - {name: U0, type: U, limits: [[-30, 30], [-30, 30]], at: [0, 0, 0], axes: [[1, 0, 0], [0, 1, 0]]}
+      - {name: P0, type: P, limits: [-200, 400], axis: [0, 0, 1]}                 # passive: the tube slides in the U
     segments:
       - {from: U0, to: {platform: [0, 0, 0]}, section: {d: tube_d, t: tube_t}, material: {E: E, G: G}}
 gravity: [0, 0, 9.81]   # z points down

@@ -1,6 +1,7 @@
 // pkm inverse-dynamics: actuator efforts of the 3PTT-2R along a list of task states (seed 001).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
 #include <optional>
 #include <string>
@@ -44,6 +45,17 @@ void run(const Options& o) {
   std::vector<PoseStatus> status;
   std::string text;
   std::optional<io::AtomicFile> out;  // opened with the first good chunk: a bad file writes nothing
+  // the joint limits of the machine's format-1 description (machines/3ptt-2r.yaml): a state that
+  // puts a joint outside them is refused as `pkm stiffness` refuses the pose (status limit, exit 3)
+  const mechanism::Machine& fm = resolved.machine;
+  std::vector<int> task_of;  // index of x, y, z, C, A in the format-1 task order
+  for (const char* n : {"x", "y", "z", "C", "A"}) task_of.push_back(fm.task_index(n));
+  const bool limits = fm.has_limits() && fm.task.size() == 5 &&
+                      std::none_of(task_of.begin(), task_of.end(), [](int k) { return k < 0; });
+  auto format1_task = [&](const StateRow& r, std::vector<double>& t) {
+    t.assign(5, 0.0);
+    for (std::size_t k = 0; k < 5; ++k) t[static_cast<std::size_t>(task_of[k])] = r.v[k + 1];
+  };
   while (reader.next(rows, kChunkRows)) {
     const auto n = static_cast<long>(rows.size());
     eff.resize(rows.size());
@@ -52,6 +64,9 @@ void run(const Options& o) {
 #pragma omp parallel
     {
       ptt::Motions work;
+      mechanism::PoseData pd;  // per thread, warm-started along the states
+      std::vector<double> ft;
+      if (limits) mechanism::reset_to_home(fm, pd);
 #pragma omp for schedule(static)
       for (long i = 0; i < n; ++i) {
         const auto si = static_cast<std::size_t>(i);
@@ -60,6 +75,13 @@ void run(const Options& o) {
         const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[si]));
         status[si] = k.status;
         s[si] = k.s;
+        if (limits && k.status == PoseStatus::ok) {
+          format1_task(rows[si], ft);
+          // only the limit status is taken from the format-1 closure (the dedicated kinematics
+          // decides reachability and singularity)
+          if (mechanism::close_loops(fm, ft, pd) == PoseStatus::limit) status[si] = PoseStatus::limit;
+          if (pd.status != PoseStatus::ok) mechanism::reset_to_home(fm, pd);
+        }
         if (k.status == PoseStatus::ok)
           ptt::inverse_dynamics(model, bodies, k, xd, xdd, Vec3(v[16], v[17], v[18]), work, eff[si]);
       }
@@ -72,7 +94,16 @@ void run(const Options& o) {
         // a malformed line later in the file is still reported first (exit 2), as when the
         // whole file was read before solving: read the rest, then report the pose
         const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[i]));
-        PoseError e(k.status, fmt::format("{}:{}: state at t = {} s: {}", o.states, rows[i].line, rows[i].v[0], k.message));
+        std::string message = k.message;
+        if (status[i] == PoseStatus::limit) {  // the message of the closure from home
+          std::vector<double> ft;
+          format1_task(rows[i], ft);
+          mechanism::PoseData pd;
+          mechanism::reset_to_home(fm, pd);
+          mechanism::close_loops(fm, ft, pd);
+          if (!pd.message.empty()) message = pd.message;
+        }
+        PoseError e(status[i], fmt::format("{}:{}: state at t = {} s: {}", o.states, rows[i].line, rows[i].v[0], message));
         while (reader.next(rows, kChunkRows)) throw_if_interrupted();
         throw e;
       }

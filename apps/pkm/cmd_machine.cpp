@@ -5,7 +5,9 @@
 #include <fmt/ranges.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "command.hpp"
 #include "common.hpp"
@@ -110,6 +112,59 @@ plot::Scene scene(const mechanism::Machine& m, const mechanism::PoseData& d, con
   return s;
 }
 
+/// The joint limits of the file and the joint values at home against them.
+void report_limits(const mechanism::Machine& m) {
+  using mechanism::JointType;
+  std::vector<std::string> lines;
+  bool outside = false;
+  auto one = [&](const mechanism::Joint& J, const std::string& owner, bool head) {
+    const auto& l = J.limits;
+    if (!l.present) return;
+    auto deg = [](double v) { return v / units::deg; };
+    std::string lim, home;
+    bool in = true;
+    switch (J.type) {
+      case JointType::R:
+      case JointType::P: {
+        const bool ang = J.type == JointType::R;
+        const double v = J.actuated && !head ? J.offset : 0.0;  // head joints: their task value, 0 at home
+        lim = ang ? fmt::format("[{:g}, {:g}] deg", deg(l.min[0]), deg(l.max[0]))
+                  : fmt::format("[{:g}, {:g}] mm", l.min[0], l.max[0]);
+        home = ang ? fmt::format("{:.6g} deg", deg(v)) : fmt::format("{:.6g} mm", v);
+        in = v >= l.min[0] && v <= l.max[0];
+        break;
+      }
+      case JointType::U:
+        lim = fmt::format("[[{:g}, {:g}], [{:g}, {:g}]] deg", deg(l.min[0]), deg(l.max[0]), deg(l.min[1]), deg(l.max[1]));
+        home = "0, 0 deg";
+        in = l.min[0] <= 0 && l.max[0] >= 0 && l.min[1] <= 0 && l.max[1] >= 0;
+        break;
+      case JointType::C:
+        lim = fmt::format("angle [{:g}, {:g}] deg, slide [{:g}, {:g}] mm", deg(l.min[0]), deg(l.max[0]), l.min[1], l.max[1]);
+        home = "0 deg, 0 mm";
+        in = l.min[0] <= 0 && l.max[0] >= 0 && l.min[1] <= 0 && l.max[1] >= 0;
+        break;
+      case JointType::S:
+        lim = fmt::format("cone {:g} deg about {}", deg(l.cone), vec_text(l.axis));
+        home = "0 deg";
+        break;
+    }
+    outside = outside || !in;
+    lines.push_back(fmt::format("  {:<10} {:<6} {} {}: at home {} ({})", owner, J.name, mechanism::to_string(J.type), lim,
+                                home, in ? "inside" : "OUTSIDE"));
+  };
+  for (const auto& L : m.limbs)
+    for (const auto& J : L.joints) one(J, L.name, false);
+  for (const auto& J : m.head.joints) one(J, "head", true);
+  if (lines.empty()) {
+    fmt::print("joint limits: none\n");
+    return;
+  }
+  fmt::print("joint limits (values at home against them):\n");
+  for (const auto& l : lines) fmt::print("{}\n", l);
+  if (outside) fmt::print(stderr, "pkm: warning (limit): {}: a joint is outside its limits at home\n", m.name);
+}
+
 void run(const Options& o) {
   const auto r = resolve_machine(o.machine);
   const auto& m = r.machine;
@@ -186,12 +241,32 @@ void run(const Options& o) {
     for (const auto& J : m.head.joints) h.push_back(fmt::format("{} {}", mechanism::to_string(J.type), J.name));
     fmt::print("head: {}; tool tip at home {} mm\n", fmt::join(h, " - "), vec_text(m.head.tool));
   }
-  if (!singular.empty()) {
-    fmt::print("stiffness at home: not available, the home pose is singular: {}\n", singular);
-  } else {
+  report_limits(m);
+  std::optional<stiffness::Result> res_home;
+  if (singular.empty()) {
     Vec6 W = Vec6::Zero();
     W(2) = 1.0;
-    const auto res = stiffness::evaluate(limbs, o_B, W);
+    try {
+      res_home = stiffness::evaluate(limbs, o_B, W);
+    } catch (const PoseError& e) {
+      singular = e.what();
+    }
+  }
+  if (!singular.empty()) {
+    fmt::print("stiffness at home: not available, the home pose is singular: {}\n", singular);
+    fmt::print(stderr,
+               "pkm: warning (singular): {} is singular at home, although the mobility check passes (an architecture "
+               "singularity if every pose is): {}\n",
+               m.name, singular);
+  } else {
+    const auto& res = *res_home;
+    const double span = res.conditioning.span;
+    fmt::print("stiffness at home: eigenvalues at o span {:.1f} decades ({}; softest: {})\n", std::log10(span),
+               span > stiffness::ill_conditioned_span ? "ill-conditioned, beyond 8 decades" : "ok",
+               stiffness::soft_direction_text(res.conditioning));
+    if (span > stiffness::ill_conditioned_span)
+      fmt::print(stderr, "pkm: warning (ill-conditioned): {} at home: {}\n", m.name,
+                 stiffness::ill_conditioned_reason(res.conditioning, Vec6::Zero(), mechanism::machine_size(m)));
     fmt::print("stiffness at home, at o (base axes):\n");
     print_matrix("  K (N/mm, N, N*mm/rad):", res.K_o);
     const auto ci = stiffness::classic_indices(res.K_o);

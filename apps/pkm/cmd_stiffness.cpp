@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -30,9 +31,27 @@ void run(const Options& o) {
   const Vec6 W = parse_wrench("--wrench", o.wrench);
   const auto d = solve_pose_checked(m, task);
   const auto limbs = mechanism::stiffness_limbs(m, d);
-  const auto res = stiffness::evaluate(limbs, mechanism::reference_point(m, d), W);
+  const auto res = [&] {
+    try {
+      return stiffness::evaluate(limbs, mechanism::reference_point(m, d), W);
+    } catch (const PoseError& e) {  // name the machine and the pose
+      throw PoseError(e.status(), fmt::format("{}: pose {}: {}", m.name, describe_task(m, task), e.what()));
+    }
+  }();
+  // ill-conditioned: evaluated (exit 0), with a warning that says which criterion
+  const double size = mechanism::machine_size(m);
+  const PoseStatus status = stiffness::conditioning_status(res.conditioning.span, res.D_o, size);
+  const std::string reason = stiffness::ill_conditioned_reason(res.conditioning, res.D_o, size);
+  if (status == PoseStatus::ill_conditioned)
+    fmt::print(stderr, "pkm: warning (ill-conditioned): {}: {}; the linear results below need care\n",
+               describe_task(m, task), reason);
   if (o.json) {
-    std::cout << io::stiffness_json(m, r.origin, d, limbs, res).dump(2) << "\n";
+    auto j = io::stiffness_json(m, r.origin, d, limbs, res);
+    j["status"] = to_string(status);
+    j["eigenvalue_span_decades"] = std::log10(res.conditioning.span);
+    j["soft_direction"] = stiffness::soft_direction_text(res.conditioning);
+    if (status != PoseStatus::ok) j["status_reason"] = reason;
+    std::cout << j.dump(2) << "\n";
     return;
   }
   fmt::print("{}: stiffness at {} ({})\n", m.name, describe_task(m, task), r.origin);
@@ -64,7 +83,10 @@ void run(const Options& o) {
     fmt::print("  {:<12} {}\n", limbs[i].name, fmt::join(f, "  "));
   }
   const auto ci = stiffness::classic_indices(res.K_o);
-  fmt::print("\nVSI kappa = 1/(W^T C W) = {} 1/(N*mm)\n", fmt_num(res.vsi));
+  fmt::print("\nstatus: {} (stiffness eigenvalues at o span {:.1f} decades, lengths scaled by {:.4g} mm; softest: {})\n",
+             to_string(status), std::log10(res.conditioning.span), res.conditioning.length,
+             stiffness::soft_direction_text(res.conditioning));
+  fmt::print("VSI kappa = 1/(W^T C W) = {} 1/(N*mm)\n", fmt_num(res.vsi));
   fmt::print("eig(K_tt) = {}, {}, {} N/mm; eig(K_rr) = {}, {}, {} N*mm/rad\n", fmt_num(ci.translational_eigenvalues(0)),
              fmt_num(ci.translational_eigenvalues(1)), fmt_num(ci.translational_eigenvalues(2)),
              fmt_num(ci.rotational_eigenvalues(0)), fmt_num(ci.rotational_eigenvalues(1)),

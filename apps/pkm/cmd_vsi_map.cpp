@@ -26,7 +26,7 @@ struct Options {
 };
 
 /// "name=FROM:TO:N" -> (task index, values in internal units).
-std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text) {
+std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict) {
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw InvalidInput(fmt::format("--grid: expected NAME=FROM:TO:N, got '{}'", text));
   const std::string name = text.substr(0, eq);
@@ -41,6 +41,7 @@ std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, cons
   auto v = parse_range("--grid " + name, text.substr(eq + 1));
   if (v.size() < 2) throw InvalidInput(fmt::format("--grid {}: a map needs N >= 2", name));
   for (double& x : v) x *= task_scale(m, k);
+  for (double x : {v.front(), v.back()}) check_range(m, k, x, strict, "--grid");
   return {i, v};
 }
 
@@ -86,8 +87,8 @@ void run(const Options& o) {
       throw InvalidInput(fmt::format("--grid: give exactly two, e.g. --grid {}=FROM:TO:N --grid {}=FROM:TO:N (got {})",
                                      m.task.empty() ? "a" : m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b",
                                      o.grid.size()));
-    auto [a, av] = parse_grid(m, o.grid[0]);
-    auto [b, bv] = parse_grid(m, o.grid[1]);
+    auto [a, av] = parse_grid(m, o.grid[0], margs.strict_ranges);
+    auto [b, bv] = parse_grid(m, o.grid[1], margs.strict_ranges);
     if (a == b) throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(a)].name));
     req.outer = a;
     req.inner = b;
@@ -112,13 +113,20 @@ void run(const Options& o) {
   fmt::print("VSI maps (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over {} x {}, {} x {} poses per map:\n",
              m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, X.name, Y.name,
              req.outer_values.size(), req.inner_values.size());
-  fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6} {:>12} {:>9}\n", "file", "VSI min", "VSI max",
-             fmt::format("max at {},{}", X.name, Y.name), "ok %", "unreachable", "singular");
-  for (const auto& s : summaries)
-    fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6.1f} {:>12} {:>9}\n", s.csv, fmt_num(s.vsi_min), fmt_num(s.vsi_max),
-               fmt::format("{:.4g},{:.4g}", s.outer_at_max, s.inner_at_max),
-               100.0 * static_cast<double>(s.ok) / static_cast<double>(s.ok + s.unreachable + s.singular), s.unreachable,
-               s.singular);
+  fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6} {:>12} {:>9} {:>15} {:>6}\n", "file", "VSI min", "VSI max",
+             fmt::format("max at {},{}", X.name, Y.name), "ok %", "unreachable", "singular", "ill-conditioned", "limit");
+  for (const auto& s : summaries) {
+    if (s.ok == 0) {  // no NaN: say what the poses were instead
+      fmt::print("  {:<16} no ok pose: {} unreachable, {} singular, {} ill-conditioned, {} limit (of {})\n", s.csv,
+                 s.unreachable, s.singular, s.ill_conditioned, s.limit, s.total());
+      continue;
+    }
+    fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6.1f} {:>12} {:>9} {:>15} {:>6}\n", s.csv, fmt_num(s.vsi_min),
+               fmt_num(s.vsi_max), fmt::format("{:.4g},{:.4g}", s.outer_at_max, s.inner_at_max),
+               100.0 * static_cast<double>(s.ok) / static_cast<double>(s.total()), s.unreachable, s.singular,
+               s.ill_conditioned, s.limit);
+  }
+  fmt::print("VSI min/max over the ok poses; ill-conditioned poses keep their VSI in the CSV, flagged by their status\n");
   fmt::print("wrote {} in {:.3f} s ({:.3g} poses/s end to end)\n", o.out, secs, poses / secs);
 }
 
@@ -128,6 +136,8 @@ const Command reg([](CLI::App& app) {
   add_machine_flags(sub, opt->machine, "2upr-pru", false);
   sub->add_option("--grid", opt->grid, "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates");
   sub->add_option("--pose", opt->machine.pose, "the other task coordinates: name=value,... (mm and deg)");
+  sub->add_flag("--strict-ranges", opt->machine.strict_ranges,
+                "a --pose value or grid end outside the machine file's ranges is an error (exit 3), not a warning");
   sub->add_option("--z", opt->z_list, "2-UPR-PRU form: heights z_o, mm, comma-separated (one map each)");
   sub->add_option("--beta", opt->beta, "2-UPR-PRU form: beta grid FROM:TO:N, deg");
   sub->add_option("--gamma", opt->gamma, "2-UPR-PRU form: gamma grid FROM:TO:N, deg");

@@ -34,6 +34,8 @@ void add_machine_flags(CLI::App* sub, MachineArgs& a, const std::string& default
   sub->add_option("--set", a.set, "parameter values of the machine file: name=value,... (file units)");
   if (!pose) return;
   sub->add_option("--pose", a.pose, "task coordinates: name=value,... (mm and deg), e.g. z=320,a=5,b=-4");
+  sub->add_flag("--strict-ranges", a.strict_ranges,
+                "a task value outside the machine file's ranges is an error (exit 3), not a warning");
   sub->add_option("--beta", a.beta, "2-UPR-PRU: beta, deg (same as --pose beta=...)");
   sub->add_option("--gamma", a.gamma, "2-UPR-PRU: gamma, deg (same as --pose gamma=...)");
   sub->add_option("--z", a.z, "2-UPR-PRU: height z of o, mm (same as --pose z=...)");
@@ -97,6 +99,7 @@ std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& 
     const auto k = static_cast<std::size_t>(i);
     task[k] = v * task_scale(m, k);
     set[k] = true;
+    check_range(m, k, task[k], a.strict_ranges, "--pose");
   }
   std::vector<std::string> missing;
   for (std::size_t i = 0; i < m.task.size(); ++i) {
@@ -114,6 +117,18 @@ std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& 
     throw InvalidInput(fmt::format("--pose: missing {} of {}; its task coordinates are {}", fmt::join(missing, ", "),
                                    m.name, task_names(m)));
   return task;
+}
+
+void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what) {
+  const auto& t = m.task.at(i);
+  if (!t.has_range || (value >= t.min && value <= t.max)) return;
+  const double sc = task_scale(m, i);
+  const std::string msg =
+      fmt::format("{}: {} = {:g} {} is outside the range of {} in the machine file, [{:g}, {:g}] {}", what, t.name,
+                  value / sc, task_unit(m, i), t.name, t.min / sc, t.max / sc, task_unit(m, i));
+  if (strict) throw PoseError(PoseStatus::limit, msg + " (--strict-ranges)");
+  fmt::print(stderr, "pkm: warning: {} (the ranges are the default extent of maps and the range a pose is checked "
+                     "against; --strict-ranges makes this an error)\n", msg);
 }
 
 std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task) {

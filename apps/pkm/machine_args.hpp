@@ -19,10 +19,11 @@ struct MachineArgs {
   std::string set;   ///< "name=value,..."
   std::string pose;  ///< "name=value,..."
   std::optional<double> beta, gamma, z;  ///< the older 2-UPR-PRU flags (deg, deg, mm)
+  bool strict_ranges = false;  ///< --strict-ranges: a task value outside the file's ranges is an error
 };
 
-/// Adds --machine (default `default_machine`) and --set; with `pose`, --pose and the older
-/// --beta/--gamma/--z too.
+/// Adds --machine (default `default_machine`) and --set; with `pose`, --pose, --strict-ranges
+/// and the older --beta/--gamma/--z too.
 void add_machine_flags(CLI::App* sub, MachineArgs& a, const std::string& default_machine, bool pose);
 
 /// "a=1,b=2" -> [(a, 1), (b, 2)]; finite numbers, names not repeated.
@@ -33,9 +34,15 @@ machines::Resolved resolve_machine(const MachineArgs& a);
 
 /// The task values (internal units, Machine::task order) from --pose (and --beta/--gamma/--z).
 /// Every task coordinate must be given except those in `free` (set to their home value, e.g. the
-/// grid coordinates of a map); unknown or repeated names are errors naming the valid ones.
+/// grid coordinates of a map); unknown or repeated names are errors naming the valid ones. A
+/// given value outside the file's `ranges` is a warning on stderr (check_range()).
 std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& a,
                                 const std::vector<std::string>& free = {});
+
+/// Task coordinate i at `value` (internal units) against its range in the file (if any): a
+/// warning on stderr naming the coordinate and the range, or with `strict` a PoseError (status
+/// limit, exit 3). `what` prefixes the message (e.g. "--pose").
+void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what);
 
 /// Closes the loops at `task`, throwing PoseError (exit 3) with the pose in file units.
 mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::vector<double>& task);

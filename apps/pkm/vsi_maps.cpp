@@ -93,6 +93,8 @@ std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapReques
     s.ok = map.count(PoseStatus::ok);
     s.unreachable = map.count(PoseStatus::unreachable);
     s.singular = map.count(PoseStatus::singular);
+    s.ill_conditioned = map.count(PoseStatus::ill_conditioned);
+    s.limit = map.count(PoseStatus::limit);
     s.vsi_min = INFINITY;
     s.vsi_max = -INFINITY;
     for (std::size_t k = 0; k < map.size(); ++k)

@@ -27,8 +27,10 @@ struct VsiMapRequest {
 
 struct VsiMapSummary {
   double layer = 0;  // layer value in file units (mm or deg), when there is a layer
-  double vsi_min = 0, vsi_max = 0, outer_at_max = 0, inner_at_max = 0;  // 1/(N*mm); file units
-  std::size_t ok = 0, unreachable = 0, singular = 0;
+  // over the ok poses only (NaN when there is none: ok == 0); 1/(N*mm); file units
+  double vsi_min = 0, vsi_max = 0, outer_at_max = 0, inner_at_max = 0;
+  std::size_t ok = 0, unreachable = 0, singular = 0, ill_conditioned = 0, limit = 0;
+  std::size_t total() const { return ok + unreachable + singular + ill_conditioned + limit; }
   double seconds = 0;
   std::string csv;  // file name
 };

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -33,6 +34,9 @@ std::string map_csv(const workspace::Map2D& map, const std::string& outer_name, 
       b.append(ys[j].data(), ys[j].data() + ys[j].size());
       if (map.status[k] == PoseStatus::ok) {
         fmt::format_to(std::back_inserter(b), "{:.10g},ok\n", map.value[k]);
+      } else if (map.status[k] == PoseStatus::ill_conditioned && std::isfinite(map.value[k])) {
+        // the value is kept, flagged by the status
+        fmt::format_to(std::back_inserter(b), "{:.10g},ill-conditioned\n", map.value[k]);
       } else {
         const char* st = to_string(map.status[k]);
         b.push_back(',');

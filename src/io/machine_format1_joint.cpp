@@ -78,6 +78,86 @@ std::optional<Vec3> axis(Format1Reader& r, const YAML::Node& node, const std::st
   return *a / n;
 }
 
+/// `[min, max]` (file units; min <= max) -> internal units.
+bool interval(Format1Reader& r, const YAML::Node& node, const std::string& where, const char* unit, double scale,
+              double& lo, double& hi) {
+  if (!node.IsSequence() || node.size() != 2) {
+    r.problem(node, fmt::format("'{}' must be a list [min, max] ({})", where, unit));
+    return false;
+  }
+  const auto v = r.numbers(node, where, 2, unit);
+  if (!v) return false;
+  if ((*v)[0] > (*v)[1]) {
+    r.problem(node, fmt::format("'{}': min {:g} is greater than max {:g} {}", where, (*v)[0], (*v)[1], unit));
+    return false;
+  }
+  lo = (*v)[0] * scale;
+  hi = (*v)[1] * scale;
+  return true;
+}
+
+/// `limits` of a joint of type `type` (see mechanism::JointLimits).
+mechanism::JointLimits read_limits(Format1Reader& r, const YAML::Node& node, const std::string& where, JointType type) {
+  mechanism::JointLimits l;
+  bool good = true;
+  switch (type) {
+    case JointType::R:
+    case JointType::P: {
+      const bool ang = type == JointType::R;
+      good = interval(r, node, where, ang ? "deg" : "mm", ang ? units::deg : 1.0, l.min[0], l.max[0]);
+      break;
+    }
+    case JointType::U:
+    case JointType::C: {
+      const bool u = type == JointType::U;
+      const char* shape = u ? "[[min1, max1], [min2, max2]] (deg, the two angles from home)"
+                            : "[[amin, amax], [smin, smax]] (angle deg, slide mm, from home)";
+      if (!node.IsSequence() || node.size() != 2 || !node[0].IsSequence() || !node[1].IsSequence()) {
+        r.problem(node, fmt::format("'{}' of a {} joint must be {}", where, to_string(type), shape));
+        good = false;
+        break;
+      }
+      good = interval(r, node[0], where + "[0]", "deg", units::deg, l.min[0], l.max[0]);
+      good = interval(r, node[1], where + "[1]", u ? "deg" : "mm", u ? units::deg : 1.0, l.min[1], l.max[1]) && good;
+      break;
+    }
+    case JointType::S: {
+      if (!node.IsMap()) {
+        r.problem(node, fmt::format("'{}' of an S joint must be {{axis: [x, y, z], cone: A}} (A in deg)", where));
+        good = false;
+        break;
+      }
+      if (!r.keys(node, where, {"axis", "cone"}, {"axis", "cone"})) {
+        good = false;
+        break;
+      }
+      if (node["axis"]) {
+        const auto a = axis(r, node["axis"], where + ".axis");
+        good = a.has_value();
+        l.axis = a.value_or(Vec3::UnitZ());
+      } else {
+        good = false;
+      }
+      if (node["cone"]) {
+        const auto c = r.number(node["cone"], where + ".cone", Sign::any, "deg");
+        if (c && !(*c > 0 && *c <= 180)) {
+          r.problem(node["cone"], fmt::format("'{}.cone' must be in (0, 180] deg, got {:g}", where, *c));
+          good = false;
+        } else if (c) {
+          l.cone = *c * units::deg;
+        } else {
+          good = false;
+        }
+      } else {
+        good = false;
+      }
+      break;
+    }
+  }
+  l.present = good;
+  return l;
+}
+
 }  // namespace
 
 Joint read_joint(Format1Reader& r, const YAML::Node& node, const std::string& list_where, std::size_t index, bool head,
@@ -119,7 +199,7 @@ Joint read_joint(Format1Reader& r, const YAML::Node& node, const std::string& li
   }
   j.type = *type;
 
-  std::vector<std::string> allowed{"name", "type", "body", "actuated", "offset", "stiffness", "drive"};
+  std::vector<std::string> allowed{"name", "type", "body", "actuated", "offset", "stiffness", "drive", "limits"};
   std::vector<std::string> required{"name", "type"};
   const auto need = [&](const char* k) {
     allowed.emplace_back(k);
@@ -187,6 +267,7 @@ Joint read_joint(Format1Reader& r, const YAML::Node& node, const std::string& li
     }
   }
   if (node["body"]) j.body = read_body(r, node["body"], where + ".body");
+  if (node["limits"]) j.limits = read_limits(r, node["limits"], where + ".limits", j.type);
   return j;
 }
 

@@ -250,7 +250,8 @@ Resolved resolve(const std::string& name_or_path, const io::Parameters& set) {
   // are dropped and the generic path computes (never a dedicated model of another machine)
   if (r.upr_pru && !apply_set(set, *r.upr_pru)) r.upr_pru.reset();
   if (r.ptt3_2r && !apply_set(set, *r.ptt3_2r)) r.ptt3_2r.reset();
-  if (r.upr_pru) r.accelerator = upr_pru::make_vsi_accelerator(*r.upr_pru);
+  // the dedicated map kernel knows no joint limits: a machine with limits takes the generic path
+  if (r.upr_pru && !r.machine.has_limits()) r.accelerator = upr_pru::make_vsi_accelerator(*r.upr_pru);
   check_machine(r);
   return r;
 }

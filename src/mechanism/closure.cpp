@@ -4,6 +4,7 @@
 // Equations, per limb i (product of exponentials, Lynch & Park ch. 4):
 //   p_i - p = 0,  L log(R_i R^T) = 0,  with  (R_i, p_i) = G_i(theta) applied to the home pose,
 // L the machine length (so the residual is in mm). Allocation-free once PoseData is sized.
+#include <Eigen/SVD>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -228,6 +229,142 @@ bool check_ranks(const Machine& m, PoseData& d, const Work& w, const std::vector
   return true;
 }
 
+/// After the continuation failed: Newton from the last accepted configuration at the target,
+/// without the stall test. A limb at full stretch or fold makes the closure Jacobian lose rank
+/// at the solution, where Newton converges only linearly and stalls near round-off above the
+/// tolerance (residual ~1e-11 mm): the loops close, the pose is a boundary singularity, not
+/// unreachable. Returns true (status singular, message naming the limb) when the residual gets
+/// below max(1e3 tolerance, 1e-10 L).
+bool boundary_singular(const Machine& m, PoseData& d, Work& w, const std::vector<double>& task,
+                       const ClosureOptions& opt) {
+  w.theta = w.theta_acc;
+  d.pose = w.pose_acc;
+  for (std::size_t i = 0; i < task.size(); ++i)
+    if (m.task[i].pose_index >= 0) d.pose(m.task[i].pose_index) = task[i];
+  double r = linearise(m, d, w), best = r;
+  for (int it = 0; it < 3 * opt.max_iterations && std::isfinite(r) && r >= opt.tolerance; ++it) {
+    if (!solve_step(w)) break;
+    if ((w.dx.cwiseProduct(w.unit_scale)).cwiseAbs().maxCoeff() > 0.5 * w.L) break;
+    apply_step(m, d, w);
+    r = linearise(m, d, w);
+    if (!(r < 10 * best)) break;
+    best = std::min(best, r);
+  }
+  const double tol = std::max(1e3 * opt.tolerance, 1e-10 * w.L);
+  if (!(best < tol)) return false;
+  // the limb whose twists are nearest to losing rank (smallest relative singular value)
+  using Scaled = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxLimbFreedoms, 6>;
+  double worst = INFINITY;
+  std::size_t limb = 0;
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    const LimbLayout& lay = w.limbs[i];
+    if (lay.rank_all == 0) continue;
+    Scaled A(lay.freedoms, 6);
+    for (int k = 0; k < lay.freedoms; ++k) A.row(k) = scaled_twist(w.T.col(lay.offset + k), d.p, w.L).transpose();
+    const Eigen::JacobiSVD<Scaled> svd(A);
+    const auto& sv = svd.singularValues();
+    const double ratio = sv(lay.rank_all - 1) / std::max(sv(0), 1e-300);
+    if (ratio < worst) {
+      worst = ratio;
+      limb = i;
+    }
+  }
+  d.status = PoseStatus::singular;
+  d.message = worst < 1e-3
+                  ? fmt::format("pose {} is singular: limb {} is at full stretch or fold (a boundary singularity of "
+                                "the workspace: the loops close, residual {:.2g} mm, but its joint twists lose rank; "
+                                "relative singular value {:.2g})",
+                                task_text(m, task), m.limbs[limb].name, best, worst)
+                  : fmt::format("pose {} is singular: the loops close (residual {:.2g} mm) only where the closure "
+                                "loses rank (a boundary of the workspace)",
+                                task_text(m, task), best);
+  return true;
+}
+
+/// The value text of one joint freedom in file units.
+std::string value_text(double v, bool angular) {
+  return angular ? fmt::format("{:.6g} deg", v / units::deg) : fmt::format("{:.6g} mm", v);
+}
+std::string interval_text(double lo, double hi, bool angular) {
+  return angular ? fmt::format("[{:.6g}, {:.6g}] deg", lo / units::deg, hi / units::deg)
+                 : fmt::format("[{:.6g}, {:.6g}] mm", lo, hi);
+}
+
+/// Joint J (values v, d.q layout) against its limits: -1 when inside, else the freedom (0, 1)
+/// outside (S: 0), with its value in `value` (internal units; S: the cone angle).
+int outside_limits(const Joint& J, const double* v, double& value) {
+  const JointLimits& l = J.limits;
+  if (!l.present) return -1;
+  switch (J.type) {
+    case JointType::R:
+    case JointType::P:
+      value = (J.actuated ? J.offset : 0.0) + v[0];
+      return value < l.min[0] || value > l.max[0] ? 0 : -1;
+    case JointType::U:
+    case JointType::C:
+      for (int k = 0; k < 2; ++k)
+        if (v[k] < l.min[static_cast<std::size_t>(k)] || v[k] > l.max[static_cast<std::size_t>(k)]) {
+          value = v[k];
+          return k;
+        }
+      return -1;
+    case JointType::S: {
+      // the angle between the axis carried by the link before (G a) and after (G Rs a)
+      const Vec3 a = exp_so3(Vec3(v[0], v[1], v[2])) * l.axis;
+      value = std::atan2(l.axis.cross(a).norm(), l.axis.dot(a));
+      return value > l.cone ? 0 : -1;
+    }
+  }
+  return -1;
+}
+
+/// Status limit (and its message) unless every limb and head joint is inside its limits.
+bool check_limits(const Machine& m, PoseData& d, const std::vector<double>& task) {
+  auto report = [&](const Joint& J, const std::string& owner, int k, double value) {
+    const JointLimits& l = J.limits;
+    std::string what;
+    switch (J.type) {
+      case JointType::R: what = fmt::format("angle {}", value_text(value, true)); break;
+      case JointType::P: what = fmt::format("{} {}", J.actuated ? "actuator value" : "slide", value_text(value, false)); break;
+      case JointType::U: what = fmt::format("angle {} = {}", k + 1, value_text(value, true)); break;
+      case JointType::C: what = k == 0 ? fmt::format("angle {}", value_text(value, true))
+                                       : fmt::format("slide {}", value_text(value, false)); break;
+      case JointType::S: what = fmt::format("cone angle {}", value_text(value, true)); break;
+    }
+    const auto ku = static_cast<std::size_t>(k);
+    const std::string lim = J.type == JointType::S
+                                ? fmt::format("at most {:.6g} deg", l.cone / units::deg)
+                                : interval_text(l.min[ku], l.max[ku], J.type == JointType::R || J.type == JointType::U ||
+                                                                          (J.type == JointType::C && k == 0));
+    d.status = PoseStatus::limit;
+    d.message = fmt::format("pose {} is outside the joint limits: joint {} ({}) of {} has {}, its limits {}{}",
+                            task_text(m, task), J.name, to_string(J.type), owner, what, lim,
+                            J.place.str().empty() ? "" : fmt::format(" ({})", J.place.str()));
+  };
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    const double* v = d.q[i].data();
+    for (const auto& J : m.limbs[i].joints) {
+      double value = 0;
+      const int k = outside_limits(J, v, value);
+      if (k >= 0) {
+        report(J, "limb " + m.limbs[i].name, k, value);
+        return false;
+      }
+      v += freedoms(J.type);
+    }
+  }
+  for (std::size_t j = 0; j < m.head.joints.size() && j < d.head.size(); ++j) {
+    const Joint& J = m.head.joints[j];
+    // head joints (R, P) are set directly by their task values: the reported value
+    const double value = d.head[j];
+    if (J.limits.present && (value < J.limits.min[0] || value > J.limits.max[0])) {
+      report(J, "the head", 0, value);
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseData& d, const ClosureOptions& opt) {
@@ -306,9 +443,18 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   }
 
   if (!ok) {
+    // the limb with the largest residual of the last failed Newton attempt (before the polish
+    // of boundary_singular() moves the least-squares residual elsewhere)
     Eigen::Index worst = 0;
     w.limb_residual.maxCoeff(&worst);
     const double worst_r = w.limb_residual(worst);
+    if (boundary_singular(m, d, w, task, opt)) {
+      w.theta = w.theta_start;
+      d.pose = w.pose_start;
+      d.p = d.pose.head<3>();
+      d.R = platform_rotation(m, d.pose.tail<3>());
+      return d.status;
+    }
     d.status = PoseStatus::unreachable;
     d.message = fmt::format(
         "pose {} is unreachable: the limbs cannot meet the platform (loop closure followed the assembly from the "
@@ -330,10 +476,15 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   w.n_converged = std::min(2, w.n_converged + 1);
   d.status = PoseStatus::ok;
   d.message.clear();
+  // a pose that closes outside the joint limits is not reachable (before the singularity test:
+  // such a pose cannot be reached at all)
+  if (!check_limits(m, d, task)) return d.status;
   // w.T holds the twists of the converged configuration (the last linearise())
   check_ranks(m, d, w, task);
   return d.status;
 }
+
+double machine_size(const Machine& m) { return machine_length(m); }
 
 PoseData solve_pose(const Machine& m, const std::vector<double>& task, const ClosureOptions& opt) {
   PoseData d;

@@ -56,6 +56,15 @@ int Machine::coordinate_index(const std::string& n) const {
   return -1;
 }
 
+bool Machine::has_limits() const {
+  for (const auto& l : limbs)
+    for (const auto& j : l.joints)
+      if (j.limits.present) return true;
+  for (const auto& j : head.joints)
+    if (j.limits.present) return true;
+  return false;
+}
+
 Mat3 platform_rotation(const Machine& m, const Vec3& angles) {
   Mat3 R = Mat3::Identity();
   for (int k = 0; k < 3; ++k) R = R * Eigen::AngleAxisd(angles(k), Vec3::Unit(m.rotation_axes[static_cast<std::size_t>(k)])).toRotationMatrix();

@@ -53,8 +53,16 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
     llt.matrixL().solveInPlace(B);
     K_O.noalias() += B.transpose() * B;
   }
-  const Vec6 W_O = spatial::transport_wrench(W_o, reference_point(m, d), Vec3::Zero());
-  return stiffness::vsi_from_lower(K_O, W_O, kappa);
+  const Vec3 o = reference_point(m, d);
+  const Vec6 W_O = spatial::transport_wrench(W_o, o, Vec3::Zero());
+  const PoseStatus s_vsi = stiffness::vsi_from_lower(K_O, W_O, kappa);
+  if (s_vsi != PoseStatus::ok) return s_vsi;
+  // ill-conditioned (the same test as the single pose): eigenvalue span at o, and the
+  // deformation under W_o against the small-displacement range (kappa is kept)
+  const Mat6 K = K_O.selfadjointView<Eigen::Lower>();
+  const Eigen::LLT<Mat6> llt(K);
+  const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * llt.solve(W_O);
+  return stiffness::conditioning_status(stiffness::conditioning(K, o).span, D_o, w.L);
 }
 
 }  // namespace pkm::mechanism

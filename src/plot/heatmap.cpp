@@ -40,6 +40,8 @@ struct Stream {
     plscol0(1, 0, 0, 0);        // axes and text: black
     plscol0(2, 200, 200, 200);  // unreachable: light grey
     plscol0(3, 0, 0, 0);        // singular: black
+    plscol0(4, 255, 255, 255);  // ill-conditioned: white hatching over the value
+    plscol0(5, 230, 120, 40);   // joint limit: orange
     plcol0(1);
   }
   ~Stream() { plend(); }
@@ -57,7 +59,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   auto map = [&](double v) { return style.log_scale ? std::log10(v) : v; };
   for (const auto& p : panels)
     for (std::size_t k = 0; k < p.value.size(); ++k)
-      if (p.status[k] == 0 && std::isfinite(p.value[k]) && (!style.log_scale || p.value[k] > 0)) {
+      if ((p.status[k] == 0 || p.status[k] == 3) && std::isfinite(p.value[k]) && (!style.log_scale || p.value[k] > 0)) {
         lo = std::min(lo, map(p.value[k]));
         hi = std::max(hi, map(p.value[k]));
       }
@@ -90,7 +92,8 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     for (std::size_t i = 0; i < nx; ++i) {
       for (std::size_t j = 0; j < ny; ++j) {
         const std::size_t k = i * ny + j;
-        const bool ok = p.status[k] == 0 && std::isfinite(p.value[k]) && (!style.log_scale || p.value[k] > 0);
+        const bool ok = (p.status[k] == 0 || p.status[k] == 3) && std::isfinite(p.value[k]) &&
+                        (!style.log_scale || p.value[k] > 0);
         data[k] = ok ? map(p.value[k]) : lo;
       }
       rows[i] = data.data() + i * ny;
@@ -107,8 +110,15 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
         if (st != 0) {
           const PLFLT xs[4] = {p.x[i] - 0.5 * dx, p.x[i] + 0.5 * dx, p.x[i] + 0.5 * dx, p.x[i] - 0.5 * dx};
           const PLFLT ys[4] = {p.y[j] - 0.5 * dy, p.y[j] - 0.5 * dy, p.y[j1 - 1] + 0.5 * dy, p.y[j1 - 1] + 0.5 * dy};
-          plcol0(st == 1 ? 2 : 3);
-          plfill(4, xs, ys);
+          if (st == 3) {  // ill-conditioned: the value stays visible under a hatching
+            plcol0(4);
+            plpsty(3);
+            plfill(4, xs, ys);
+            plpsty(0);
+          } else {
+            plcol0(st == 1 ? 2 : st == 4 ? 5 : 3);
+            plfill(4, xs, ys);
+          }
         }
         j = j1;
       }
@@ -134,8 +144,10 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
   plschr(0, 0.65);
-  plptex(right + 75.0 / w, 0.09, 1, 0, 0.5, "grey: unreachable");
-  plptex(right + 75.0 / w, 0.04, 1, 0, 0.5, "black: singular");
+  plptex(right + 75.0 / w, 0.13, 1, 0, 0.5, "grey: unreachable");
+  plptex(right + 75.0 / w, 0.09, 1, 0, 0.5, "black: singular");
+  plptex(right + 75.0 / w, 0.05, 1, 0, 0.5, "orange: joint limit");
+  plptex(right + 75.0 / w, 0.01, 1, 0, 0.5, "hatched: ill-conditioned");
 }
 
 }  // namespace pkm::plot

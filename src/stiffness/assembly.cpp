@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
+#include "pkm/spatial/screw.hpp"
 
 namespace pkm::stiffness {
 
@@ -29,8 +30,83 @@ Mat6 compliance_at(const Mat6& C_O, const Vec3& P) {
   return Y * C_O * Y.transpose();
 }
 
+Conditioning conditioning(const Mat6& K_O, const Vec3& o) {
+  const Mat6 Y = spatial::twist_transport(o, Vec3::Zero());  // D_O = Y D_o
+  const Mat6 K = Y.transpose() * K_O * Y;                     // K at o
+  Conditioning c;
+  const double tt = K.block<3, 3>(0, 0).trace(), rr = K.block<3, 3>(3, 3).trace();
+  double Lk = tt > 0 && rr > 0 ? std::sqrt(rr / tt) : 1.0;
+  if (!(Lk > 0) || !std::isfinite(Lk)) Lk = 1.0;
+  c.length = Lk;
+  Vec6 sc;
+  sc << 1, 1, 1, 1 / Lk, 1 / Lk, 1 / Lk;
+  const Mat6 Ks = sc.asDiagonal() * (0.5 * (K + K.transpose())) * sc.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Mat6> es(Ks);
+  const Vec6 ev = es.eigenvalues();
+  c.span = ev(0) > 0 ? ev(5) / ev(0) : INFINITY;
+  // the twist of the smallest eigenvalue: scaled v = [d; Lk theta]
+  const Vec6 v = es.eigenvectors().col(0);
+  c.soft << v.head<3>(), v.tail<3>() / Lk;
+  return c;
+}
+
+PoseStatus conditioning_status(double span, const Vec6& D_o, double size) {
+  if (!(span <= ill_conditioned_span)) return PoseStatus::ill_conditioned;
+  if (!(D_o.tail<3>().norm() <= small_rotation)) return PoseStatus::ill_conditioned;
+  if (!(D_o.head<3>().norm() <= small_displacement * size)) return PoseStatus::ill_conditioned;
+  return PoseStatus::ok;
+}
+
 namespace {
-void check_positive_definite(const Mat6& K, const Eigen::LLT<Mat6>& llt) {
+
+/// "x", "y", "z" when the unit vector is within 8 deg of an axis (either sense), else
+/// "[0.71, 0.71, 0]" (largest component positive).
+std::string direction_words(Vec3 a) {
+  const double n = a.norm();
+  if (!(n > 0)) return "[0, 0, 0]";
+  a /= n;
+  Eigen::Index k = 0;
+  a.cwiseAbs().maxCoeff(&k);
+  if (std::abs(a(k)) > 0.99) return std::string(1, "xyz"[k]);
+  if (a(k) < 0) a = -a;
+  auto c = [](double x) { return std::abs(x) < 0.005 ? std::string("0") : fmt::format("{:.2f}", x); };
+  return fmt::format("[{}, {}, {}]", c(a.x()), c(a.y()), c(a.z()));
+}
+
+}  // namespace
+
+std::string soft_direction_text(const Conditioning& c) {
+  const Vec3 d = c.soft.head<3>(), th = c.soft.tail<3>();
+  const double t2 = d.squaredNorm(), r2 = (c.length * th).squaredNorm();  // scaled metric
+  const double fr = r2 / std::max(t2 + r2, 1e-300);
+  if (fr > 0.9) return fmt::format("mostly rotation about {} at o", direction_words(th));
+  if (fr < 0.1) return fmt::format("mostly translation along {} at o", direction_words(d));
+  return fmt::format("translation along {} with rotation about {} at o ({:.0f} % rotation, lengths scaled by {:.3g} mm)",
+                     direction_words(d), direction_words(th), 100 * fr, c.length);
+}
+
+std::string ill_conditioned_reason(const Conditioning& c, const Vec6& D_o, double size) {
+  std::vector<std::string> why;
+  if (!(c.span <= ill_conditioned_span))
+    why.push_back(fmt::format("the stiffness eigenvalues span {:.1f} decades, beyond the {:.0f} of the "
+                              "ill-conditioned threshold (soft direction: {})",
+                              std::log10(c.span), std::log10(ill_conditioned_span), soft_direction_text(c)));
+  const double rot = D_o.tail<3>().norm(), disp = D_o.head<3>().norm();
+  if (!(rot <= small_rotation))
+    why.push_back(fmt::format("the deformation under the given wrench rotates the platform by {:.3g} rad, beyond "
+                              "the small-displacement range ({:g} rad)",
+                              rot, small_rotation));
+  if (!(disp <= small_displacement * size))
+    why.push_back(fmt::format("the deformation under the given wrench moves o by {:.3g} mm, beyond the "
+                              "small-displacement range ({:g} % of the machine's size {:.4g} mm)",
+                              disp, 100 * small_displacement, size));
+  std::string s;
+  for (const auto& w : why) s += (s.empty() ? "" : "; ") + w;
+  return s;
+}
+
+namespace {
+void check_positive_definite(const Mat6& K, const Eigen::LLT<Mat6>& llt, const Vec3& o) {
   bool ok = llt.info() == Eigen::Success;
   if (ok) {
     const Mat6 L = llt.matrixL();
@@ -51,8 +127,9 @@ void check_positive_definite(const Mat6& K, const Eigen::LLT<Mat6>& llt) {
   }
   if (!ok)
     throw PoseError(PoseStatus::singular,
-                    "the stiffness matrix is singular at this pose (a platform motion meets no limb "
-                    "stiffness): the pose is at or next to a singularity");
+                    fmt::format("the stiffness matrix is singular at this pose (a platform motion meets no limb "
+                                "stiffness): the soft direction is {}; the pose is at or next to a singularity",
+                                soft_direction_text(conditioning(K, o))));
 }
 }  // namespace
 
@@ -65,7 +142,8 @@ Result evaluate(const std::vector<Limb>& limbs, const Vec3& o, const Vec6& W_o) 
   r.W_o = W_o;
   r.K_O = assemble_stiffness(limbs);
   Eigen::LLT<Mat6> llt(r.K_O);
-  check_positive_definite(r.K_O, llt);
+  check_positive_definite(r.K_O, llt, o);
+  r.conditioning = conditioning(r.K_O, o);
   const Mat6 C_O = llt.solve(Mat6::Identity());
   // W_O = X W_o (X: wrench transport o -> O), D_o = X^T D_O, so C_o = X^T C_O X.
   const Mat6 X = spatial::wrench_transport(o, Vec3::Zero());

@@ -401,3 +401,85 @@ TEST(MachineFormat1, RandomEditsLoadOrThrowInvalidInput) {
   EXPECT_GT(rejected, 1000);
   EXPECT_GT(loaded, 20);
 }
+
+// Joint limits (`limits`): shapes per joint type, values in internal units, errors at the place.
+TEST(MachineFormat1, JointLimitsAreReadPerType) {
+  std::string t = replaced(kGood, "axis: [0, 1, 0]}", "axis: [0, 1, 0], limits: [-30, 45]}");
+  t = replaced(t, "offset: 10}", "offset: 10, limits: [5, 120]}");
+  t = replaced(t, "at: [0, 0, l]}", "at: [0, 0, l], limits: {axis: [0, 0, 2], cone: 35}}");
+  const auto m = io::parse_format1(t, "t.yaml");
+  const auto& R = m.limbs[0].joints[0].limits;
+  ASSERT_TRUE(R.present);
+  EXPECT_NEAR(R.min[0], -30 * pi / 180, 1e-15);
+  EXPECT_NEAR(R.max[0], 45 * pi / 180, 1e-15);
+  const auto& P = m.limbs[0].joints[1].limits;
+  ASSERT_TRUE(P.present);
+  EXPECT_EQ(P.min[0], 5.0);
+  EXPECT_EQ(P.max[0], 120.0);
+  const auto& S = m.limbs[0].joints[2].limits;
+  ASSERT_TRUE(S.present);
+  EXPECT_NEAR((S.axis - Vec3::UnitZ()).norm(), 0, 1e-15);
+  EXPECT_NEAR(S.cone, 35 * pi / 180, 1e-15);
+  EXPECT_TRUE(m.has_limits());
+  EXPECT_FALSE(io::parse_format1(kGood, "t.yaml").has_limits());
+  // U: two angles (deg); C: angle (deg) and slide (mm)
+  const std::string u = replaced(kGood, "{name: S1, type: S, at: [0, 0, l]}",
+                                 "{name: S1, type: U, at: [0, 0, l], axes: [[0, 1, 0], [1, 0, 0]], "
+                                 "limits: [[-10, 20], [-30, 40]]}");
+  const auto mu = io::parse_format1(u, "t.yaml");
+  const auto& U = mu.limbs[0].joints[2].limits;
+  ASSERT_TRUE(U.present);
+  EXPECT_NEAR(U.min[0], -10 * pi / 180, 1e-15);
+  EXPECT_NEAR(U.max[0], 20 * pi / 180, 1e-15);
+  EXPECT_NEAR(U.min[1], -30 * pi / 180, 1e-15);
+  EXPECT_NEAR(U.max[1], 40 * pi / 180, 1e-15);
+  const std::string c = replaced(kGood, "{name: R1, type: R, at: [l, 0, 0], axis: [0, 1, 0]}",
+                                 "{name: R1, type: C, at: [l, 0, 0], axis: [0, 1, 0], limits: [[-10, 20], [-5, 15]]}");
+  const auto mc = io::parse_format1(c, "t.yaml");
+  const auto& C = mc.limbs[0].joints[0].limits;
+  ASSERT_TRUE(C.present);
+  EXPECT_NEAR(C.min[0], -10 * pi / 180, 1e-15);
+  EXPECT_NEAR(C.max[0], 20 * pi / 180, 1e-15);
+  EXPECT_EQ(C.min[1], -5.0);
+  EXPECT_EQ(C.max[1], 15.0);
+}
+
+TEST(MachineFormat1, BadJointLimitsNamePlaceAndProblem) {
+  const BadCase cases[] = {
+      {"R min > max", "axis: [0, 1, 0]}", "axis: [0, 1, 0], limits: [30, -30]}", "[30, -30]",
+       "min 30 is greater than max -30 deg"},
+      {"R three numbers", "axis: [0, 1, 0]}", "axis: [0, 1, 0], limits: [1, 2, 3]}", "[1, 2, 3]", "must be a list [min, max]"},
+      {"R not a list", "axis: [0, 1, 0]}", "axis: [0, 1, 0], limits: 30}", "30}", "must be a list [min, max]"},
+      {"P min > max", "offset: 10}", "offset: 10, limits: [20, 10]}", "[20, 10]", "min 20 is greater than max 10 mm"},
+      {"P not a number", "offset: 10}", "offset: 10, limits: [0, x9]}", "x9", "unknown name 'x9'"},
+      {"S cone too wide", "at: [0, 0, l]}", "at: [0, 0, l], limits: {axis: [0, 0, 1], cone: 200}}", "200",
+       "cone' must be in (0, 180] deg"},
+      {"S cone zero", "at: [0, 0, l]}", "at: [0, 0, l], limits: {axis: [0, 0, 1], cone: 0}}", "0}}",
+       "cone' must be in (0, 180] deg"},
+      {"S zero axis", "at: [0, 0, l]}", "at: [0, 0, l], limits: {axis: [0, 0, 0], cone: 30}}", "[0, 0, 0]",
+       "must not be the zero vector"},
+      {"S list", "at: [0, 0, l]}", "at: [0, 0, l], limits: [0, 30]}", "[0, 30]", "of an S joint must be {axis"},
+      {"S no cone", "at: [0, 0, l]}", "at: [0, 0, l], limits: {axis: [0, 0, 1]}}", "{axis: [0, 0, 1]}",
+       "missing the key 'cone'"},
+      {"U flat list", "{name: S1, type: S, at: [0, 0, l]}",
+       "{name: S1, type: U, at: [0, 0, l], axes: [[0, 1, 0], [1, 0, 0]], limits: [10, 20]}", "[10, 20]",
+       "of a U joint must be [[min1, max1], [min2, max2]]"},
+      {"U second reversed", "{name: S1, type: S, at: [0, 0, l]}",
+       "{name: S1, type: U, at: [0, 0, l], axes: [[0, 1, 0], [1, 0, 0]], limits: [[-10, 20], [40, -30]]}", "[40, -30]",
+       "min 40 is greater than max -30 deg"},
+      {"C flat list", "{name: R1, type: R, at: [l, 0, 0], axis: [0, 1, 0]}",
+       "{name: R1, type: C, at: [l, 0, 0], axis: [0, 1, 0], limits: [1, 2]}", "[1, 2]",
+       "of a C joint must be [[amin, amax], [smin, smax]]"},
+      {"C slide reversed", "{name: R1, type: R, at: [l, 0, 0], axis: [0, 1, 0]}",
+       "{name: R1, type: C, at: [l, 0, 0], axis: [0, 1, 0], limits: [[-5, 5], [9, 3]]}", "[9, 3]",
+       "min 9 is greater than max 3 mm"},
+  };
+  for (const auto& c : cases) {
+    ASSERT_EQ(error_of(kGood), "") << c.what;
+    const std::string bad = replaced(kGood, c.from, c.to);
+    const std::string e = error_of(bad);
+    const std::string anchor_place = place_of(bad, c.anchor);
+    EXPECT_TRUE(line_with(e, anchor_place, c.phrase))
+        << c.what << ": expected a line with '" << anchor_place << "' and '" << c.phrase << "', got:\n" << e;
+  }
+}

@@ -38,6 +38,21 @@ struct Body {
   Mat3 inertia = Mat3::Zero();    ///< inertia tensor about the COM, t*mm^2, B's axes at home
 };
 
+/// The travel a real joint allows (format 1 `limits`), internal units. Checked after the loop
+/// closure (a pose outside is status `limit`):
+///  - R, P: min[0] <= value <= max[0] on the reported value (rad or mm; an actuated joint's value
+///    is its actuator value, offset applied);
+///  - U: min[k] <= angle k <= max[k] (rad, zero at home), k = 0, 1;
+///  - C: angle (rad) in [min[0], max[0]], slide (mm) in [min[1], max[1]], from home;
+///  - S: the angle between `axis` carried by the link before the joint and by the link after it
+///    (both `axis` at home) at most `cone` (rad, in (0, pi]).
+struct JointLimits {
+  bool present = false;
+  std::array<double, 2> min{0, 0}, max{0, 0};
+  Vec3 axis = Vec3::UnitZ();  ///< S only: unit axis in B at home
+  double cone = 0;            ///< S only: rad
+};
+
 /// One joint at home (base frame).
 struct Joint {
   std::string name;
@@ -50,6 +65,7 @@ struct Joint {
   double stiffness = 0;        ///< lumped actuator spring, N/mm (P) or N*mm/rad (R); 0 = rigid drive
   std::optional<Body> body;    ///< the link this joint moves (dynamics)
   double drive_inertia = 0;    ///< reflected drive inertia: t (P) or t*mm^2 (R)
+  JointLimits limits;          ///< travel (none unless limits.present)
   Place place;
   bool has_point() const { return type != JointType::P; }
 };
@@ -122,6 +138,8 @@ struct Machine {
   int task_index(const std::string& name) const;
   /// Index (0..5) of the pose coordinate named `name`, or -1.
   int coordinate_index(const std::string& name) const;
+  /// True when any limb or head joint has `limits`.
+  bool has_limits() const;
 };
 
 /// Platform rotation R from the three angles (rad) with the machine's axes (intrinsic order).

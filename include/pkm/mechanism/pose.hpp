@@ -58,8 +58,11 @@ void reset_to_home(const Machine& m, PoseData& d);
 /// order, size m.task.size()), starting from the configuration in `d` (home after
 /// reset_to_home(), or a neighbouring pose: warm start). Continuation from the start keeps the
 /// assembly branch connected to it. Sets d.status / d.message: unreachable when the limbs cannot
-/// meet the platform (Newton fails even with small steps), singular when a limb's wrench system
-/// loses rank. Never throws on a bad pose (throws InvalidInput on a wrong size or non-finite).
+/// meet the platform (Newton fails even with small steps); limit when the loops close but a
+/// joint is outside its `limits` (the message names the joint, its value and its limits);
+/// singular when a limb's wrench system loses rank, or when the loops close only where the
+/// closure loses rank (a limb at full stretch or fold: a boundary singularity). Never throws on
+/// a bad pose (throws InvalidInput on a wrong size or non-finite).
 PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseData& d,
                        const ClosureOptions& opt = {});
 
@@ -71,6 +74,10 @@ JointFrame joint_frame(const Machine& m, const PoseData& d, int limb, int joint)
 /// Head joint j and the tool tip at the current configuration (platform pose and head values).
 JointFrame head_joint_frame(const Machine& m, const PoseData& d, int joint);
 Vec3 tool_tip(const Machine& m, const PoseData& d);
+
+/// The machine's size (mm): the largest distance of a joint point from the platform origin at
+/// home, at least 1 mm (the scale of the closure residual and of the small-displacement range).
+double machine_size(const Machine& m);
 
 /// The reference point o in B, mm.
 Vec3 reference_point(const Machine& m, const PoseData& d);

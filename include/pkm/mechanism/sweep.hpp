@@ -9,7 +9,9 @@ namespace pkm::mechanism {
 /// configuration of `d`, which close_loops() has just solved, for the wrench W_o at the
 /// reference point o (N, N*mm; moment about o, base axes). Call after close_loops(); returns
 /// its status if that was not ok.
-/// \return ok (kappa set); singular when a limb's wrench system loses rank against home, a
+/// \return ok (kappa set); ill_conditioned (kappa set: the linear model's value, flagged) when
+/// the eigenvalue span or the deformation under W_o is beyond the thresholds of
+/// stiffness::conditioning_status() (machine size: machine_size()); singular when a limb's wrench system loses rank against home, a
 /// limb compliance or K is not positive definite (the test of stiffness/fixed.hpp), or a limb
 /// cannot carry its wrenches. Does not allocate and does not throw on a bad pose.
 PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa);

@@ -7,7 +7,7 @@
 namespace pkm::plot {
 
 /// One panel: values on a grid x (columns of the figure) by y, with a status per cell
-/// (0 ok, 1 unreachable, 2 singular). value[i * y.size() + j] belongs to (x[i], y[j]).
+/// (0 ok, 1 unreachable, 2 singular, 3 ill-conditioned, 4 limit: pkm::PoseStatus). value[i * y.size() + j] belongs to (x[i], y[j]).
 struct HeatmapPanel {
   std::string title;
   std::vector<double> x, y;
@@ -25,7 +25,8 @@ struct HeatmapStyle {
 };
 
 /// Draws the panels side by side on one shared colour scale with one colour bar, and marks
-/// unreachable cells light grey and singular cells black (with a legend line). The format
+/// unreachable cells light grey, singular cells black, joint-limit cells orange and hatches the
+/// ill-conditioned ones over their value (with legend lines). The format
 /// follows the file extension: .png (pngcairo) or .svg (svgcairo). Throws InvalidInput on a
 /// bad extension or inconsistent sizes. Not thread-safe across calls (PLplot is global); the
 /// function serialises itself.

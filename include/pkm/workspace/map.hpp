@@ -12,7 +12,8 @@
 namespace pkm::workspace {
 
 /// A scalar over an outer x inner grid; value[i * inner.size() + j] is at (outer[i], inner[j]).
-/// value is NaN wherever status is not ok.
+/// value is NaN wherever status is neither ok nor ill_conditioned (an ill-conditioned pose keeps
+/// the linear model's value, flagged by its status).
 struct Map2D {
   std::vector<double> outer, inner;
   std::vector<double> value;
@@ -49,7 +50,8 @@ void sweep_rows(Map2D& map, const Prepare& prepare, const Eval& eval, const Prog
       for (std::size_t j = 0; j < nc; ++j) {
         double x = 0;
         s[j] = eval(row, j, x);
-        v[j] = s[j] == PoseStatus::ok ? x : std::numeric_limits<double>::quiet_NaN();
+        v[j] = s[j] == PoseStatus::ok || s[j] == PoseStatus::ill_conditioned ? x
+                                                                              : std::numeric_limits<double>::quiet_NaN();
       }
       const std::size_t d = ++done;
       if (progress && (d % 16 == 0 || d == nr)) {

@@ -1,0 +1,297 @@
+// Pose statuses beyond ok / unreachable: joint limits (status limit, naming the joint, its value
+// and its limits), a limb at full stretch (singular, a boundary, not unreachable), the
+// ill-conditioned thresholds and the soft direction of a singular stiffness in words, on the
+// single-pose path and the allocation-free map path.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <cmath>
+#include <numbers>
+#include <array>
+#include <string>
+
+#include "pkm/core/units.hpp"
+#include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/sweep.hpp"
+#include "pkm/stiffness/assembly.hpp"
+#include "pkm/workspace/vsi_map.hpp"
+
+using namespace pkm;
+namespace mech = pkm::mechanism;
+
+namespace {
+const std::string kData = PKM_TEST_DATA_DIR;
+mech::Machine rrr() { return io::load_format1(kData + "/3rrr.yaml"); }
+mech::Machine radial() { return io::load_format1(kData + "/3rrr-radial.yaml"); }
+mech::Machine gallery(const std::string& n) { return io::load_format1(std::string(PKM_SOURCE_DIR) + "/machines/" + n + ".yaml"); }
+
+/// Closes from home; the status.
+PoseStatus close(const mech::Machine& m, const std::vector<double>& task, mech::PoseData& d) {
+  mech::reset_to_home(m, d);
+  return mech::close_loops(m, task, d);
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(Status, LimbAtFullStretchIsSingularNotUnreachable) {
+  // leg1 of tests/data/3rrr.yaml: |A1 - C1| = 400 mm = both links at y = -100 mm
+  const auto m = rrr();
+  mech::PoseData d;
+  EXPECT_EQ(close(m, {0, -100, 0}, d), PoseStatus::singular) << d.message;
+  EXPECT_TRUE(contains(d.message, "limb leg1 is at full stretch or fold")) << d.message;
+  EXPECT_TRUE(contains(d.message, "y = -100 mm")) << d.message;
+  // just beyond: unreachable; just inside: it closes
+  EXPECT_EQ(close(m, {0, -100.5, 0}, d), PoseStatus::unreachable) << d.message;
+  EXPECT_TRUE(contains(d.message, "cannot meet the platform")) << d.message;
+  EXPECT_EQ(close(m, {0, -99.5, 0}, d), PoseStatus::ok) << d.message;
+  // the same in a map row through the boundary (warm starts)
+  workspace::VsiMapRequest req;
+  req.outer = 0;
+  req.inner = 1;
+  req.outer_values = {0.0, 1e-9};
+  req.inner_values = {-98, -99, -100, -101};
+  req.task = {0, 0, 0};
+  req.W_o << 1, 1, 0, 0, 0, 100;
+  const auto map = workspace::vsi_map_generic(m, req);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NE(map.status[i * 4 + 0], PoseStatus::unreachable);
+    EXPECT_EQ(map.status[i * 4 + 2], PoseStatus::singular);
+    EXPECT_EQ(map.status[i * 4 + 3], PoseStatus::unreachable);
+  }
+}
+
+TEST(Status, JointOutsideItsLimitsIsLimitOnEveryPath) {
+  auto m = rrr();
+  const std::vector<double> task{20, 10, 5 * units::deg};
+  mech::PoseData d;
+  ASSERT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  // the elbow B1 (leg1, joint 1) and the drive A2 (leg2, joint 0) at this pose
+  const double b1 = d.q[0][1], a2 = d.q[1][0];
+  auto& B1 = m.limbs[0].joints[1].limits;
+  B1.present = true;
+  B1.min[0] = b1 - 0.01;
+  B1.max[0] = b1 + 0.01;
+  EXPECT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  B1.min[0] = b1 + 0.01;
+  B1.max[0] = b1 + 1;
+  ASSERT_EQ(close(m, task, d), PoseStatus::limit);
+  EXPECT_TRUE(contains(d.message, "joint B1 (R) of limb leg1")) << d.message;
+  EXPECT_TRUE(contains(d.message, fmt::format("angle {:.6g} deg", b1 / units::deg))) << d.message;
+  EXPECT_TRUE(contains(d.message, fmt::format("[{:.6g}, {:.6g}] deg", B1.min[0] / units::deg, B1.max[0] / units::deg)))
+      << d.message;
+  EXPECT_THROW(mech::solve_pose(m, task), PoseError);
+  // an actuated R: its reported value is offset + joint value
+  B1.present = false;
+  auto& A2 = m.limbs[1].joints[0];
+  A2.offset = 30 * units::deg;
+  A2.limits.present = true;
+  A2.limits.min[0] = A2.offset + a2 - 0.01;
+  A2.limits.max[0] = A2.offset + a2 + 0.01;
+  EXPECT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  A2.limits.max[0] = A2.offset + a2 - 0.005;
+  EXPECT_EQ(close(m, task, d), PoseStatus::limit);
+  EXPECT_TRUE(contains(d.message, "joint A2 (R) of limb leg2")) << d.message;
+  // the map path gives the same status
+  workspace::VsiMapRequest req;
+  req.outer = 0;
+  req.inner = 1;
+  req.outer_values = {0, 20};
+  req.inner_values = {0, 10};
+  req.task = task;
+  req.W_o << 1, 1, 0, 0, 0, 100;
+  const auto map = workspace::vsi_map_generic(m, req);
+  EXPECT_EQ(map.status[3], PoseStatus::limit);  // (20, 10)
+  EXPECT_TRUE(std::isnan(map.value[3]));
+}
+
+TEST(Status, PrismaticUniversalAndSphericalLimits) {
+  // the Stewart platform: U at the base, actuated P (offset = leg length at home), S at the platform
+  auto m = gallery("stewart");
+  std::vector<double> task(m.task.size(), 0.0);
+  for (std::size_t i = 0; i < m.task.size(); ++i) task[i] = m.home(m.task[i].pose_index);
+  task[m.task_index("x")] = 40;
+  task[m.task_index("a")] = 6 * units::deg;
+  for (auto& L : m.limbs)
+    for (auto& J : L.joints) J.limits.present = false;
+  mech::PoseData d;
+  ASSERT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  const mech::PoseData free = d;
+  auto& L = m.limbs[2];
+  // P: the actuator value, offset applied
+  const double len = L.joints[1].offset + free.q[2][2];
+  L.joints[1].limits.present = true;
+  L.joints[1].limits.min[0] = len - 0.1;
+  L.joints[1].limits.max[0] = len + 0.1;
+  EXPECT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  L.joints[1].limits.max[0] = len - 0.05;
+  ASSERT_EQ(close(m, task, d), PoseStatus::limit);
+  EXPECT_TRUE(contains(d.message, fmt::format("joint {} (P) of limb {} has actuator value {:.6g} mm", L.joints[1].name,
+                                              L.name, len)))
+      << d.message;
+  L.joints[1].limits.present = false;
+  // U: the second angle
+  const double u2 = free.q[2][1];
+  auto& U = L.joints[0].limits;
+  U.present = true;
+  U.min = {-1, -1};
+  U.max = {1, 1};
+  EXPECT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  if (u2 > 0)
+    U.max[1] = 0.5 * u2;
+  else
+    U.min[1] = 0.5 * u2;
+  ASSERT_EQ(close(m, task, d), PoseStatus::limit);
+  EXPECT_TRUE(contains(d.message, fmt::format("angle 2 = {:.6g} deg", u2 / units::deg))) << d.message;
+  U.present = false;
+  // S: the cone angle between an axis carried by the leg (before S) and by the platform (after):
+  // computed independently from the leg's rotation (its U angles) and the platform rotation
+  const auto& J0 = L.joints[0];
+  const Mat3 R_leg = (Eigen::AngleAxisd(free.q[2][0], J0.axis) * Eigen::AngleAxisd(free.q[2][1], J0.axis2)).toRotationMatrix();
+  const Vec3 a = Vec3(0.2, -0.3, 1).normalized();
+  const Vec3 before = R_leg * a, after = free.R * a;  // the platform's rotation at home is I
+  const double cone = std::acos(std::clamp(before.dot(after), -1.0, 1.0));
+  ASSERT_GT(cone, 1e-3);
+  auto& S = L.joints[2].limits;
+  S.present = true;
+  S.axis = a;
+  S.cone = cone * 1.01;
+  EXPECT_EQ(close(m, task, d), PoseStatus::ok) << d.message;
+  S.cone = cone * 0.99;
+  ASSERT_EQ(close(m, task, d), PoseStatus::limit);
+  EXPECT_TRUE(contains(d.message, fmt::format("cone angle {:.6g} deg", cone / units::deg)) ||
+              contains(d.message, fmt::format("cone angle {:.5g}", cone / units::deg)))
+      << d.message;
+}
+
+TEST(Status, SingularStiffnessNamesTheSoftDirection) {
+  // the distal links of the radial 3-RRR meet at the platform centre: rotation about z is free
+  const auto m = radial();
+  mech::PoseData d;
+  ASSERT_EQ(close(m, {0, 0, 0}, d), PoseStatus::ok) << d.message;
+  const auto limbs = mech::stiffness_limbs(m, d);
+  Vec6 W;
+  W << 1, 0, 0, 0, 0, 0;
+  try {
+    stiffness::evaluate(limbs, mech::reference_point(m, d), W);
+    ADD_FAILURE() << "no PoseError";
+  } catch (const PoseError& e) {
+    EXPECT_EQ(e.status(), PoseStatus::singular);
+    EXPECT_TRUE(contains(e.what(), "the soft direction is mostly rotation about z at o")) << e.what();
+  }
+  // the map path: singular too
+  workspace::VsiMapRequest req;
+  req.outer = 0;
+  req.inner = 1;
+  req.outer_values = {-1, 0};
+  req.inner_values = {-1, 0};
+  req.task = {0, 0, 0};
+  req.W_o = W;
+  const auto map = workspace::vsi_map_generic(m, req);
+  EXPECT_EQ(map.status[3], PoseStatus::singular);
+}
+
+TEST(Status, SoftDirectionInWords) {
+  stiffness::Conditioning c;
+  c.length = 100;
+  c.soft << 0, 0, 0, 0, 0, 1;
+  EXPECT_EQ(stiffness::soft_direction_text(c), "mostly rotation about z at o");
+  c.soft << 0.05, 0, 0, 0, 0, -0.01;  // scaled rotation 1 against translation 0.05
+  EXPECT_EQ(stiffness::soft_direction_text(c), "mostly rotation about z at o");
+  c.soft << std::sqrt(0.5), std::sqrt(0.5), 0, 0, 0, 0;
+  EXPECT_EQ(stiffness::soft_direction_text(c), "mostly translation along [0.71, 0.71, 0] at o");
+  c.soft << 0, -1, 0, 0, 0, 0;
+  EXPECT_EQ(stiffness::soft_direction_text(c), "mostly translation along y at o");
+  c.soft << 1, 0, 0, 0, 0.01, 0;  // half and half in the scaled metric
+  EXPECT_TRUE(contains(stiffness::soft_direction_text(c), "translation along x with rotation about y at o"))
+      << stiffness::soft_direction_text(c);
+  // from a stiffness matrix: stiff everywhere but a translation along (1, 1, 0)/sqrt(2) at o
+  Mat6 K = Mat6::Identity() * 1e6;
+  K.block<3, 3>(3, 3) *= 1e4;  // N*mm/rad
+  const Vec3 n = Vec3(1, 1, 0).normalized();
+  K.block<3, 3>(0, 0) -= (1e6 - 1e-3) * n * n.transpose();
+  const auto k = stiffness::conditioning(K, Vec3::Zero());
+  EXPECT_EQ(stiffness::soft_direction_text(k), "mostly translation along [0.71, 0.71, 0] at o");
+  EXPECT_NEAR(std::log10(k.span), 9, 1e-6);  // 1e6 / 1e-3
+  EXPECT_NEAR(k.length, std::sqrt(3e10 / (2e6 + 1e-3)), 1e-9);  // sqrt(tr K_rr / tr K_tt)
+}
+
+TEST(Status, IllConditionedThresholds) {
+  using stiffness::conditioning_status;
+  const double size = 400;
+  Vec6 D = Vec6::Zero();
+  EXPECT_EQ(conditioning_status(1e7, D, size), PoseStatus::ok);
+  EXPECT_EQ(conditioning_status(1.01e8, D, size), PoseStatus::ill_conditioned);
+  EXPECT_EQ(conditioning_status(INFINITY, D, size), PoseStatus::ill_conditioned);
+  D(5) = 0.0099;
+  EXPECT_EQ(conditioning_status(10, D, size), PoseStatus::ok);
+  D(5) = 0.0101;
+  EXPECT_EQ(conditioning_status(10, D, size), PoseStatus::ill_conditioned);
+  D.setZero();
+  D(1) = 3.99;  // 1 % of 400 mm
+  EXPECT_EQ(conditioning_status(10, D, size), PoseStatus::ok);
+  D(1) = 4.01;
+  EXPECT_EQ(conditioning_status(10, D, size), PoseStatus::ill_conditioned);
+  const std::string why = stiffness::ill_conditioned_reason(stiffness::Conditioning{1e9, Vec6::Zero(), 1}, D, size);
+  EXPECT_TRUE(contains(why, "span 9.0 decades")) << why;
+  EXPECT_TRUE(contains(why, "moves o by 4.01 mm")) << why;
+}
+
+TEST(Status, IllConditionedPoseKeepsItsVsiInMaps) {
+  // a moment far beyond the small-displacement range: every pose ill-conditioned, the VSI kept
+  const auto m = rrr();
+  EXPECT_NEAR(mech::machine_size(m), 400, 1e-9);
+  workspace::VsiMapRequest req;
+  req.outer = 0;
+  req.inner = 1;
+  req.outer_values = {-10, 10};
+  req.inner_values = {-10, 10};
+  req.task = {0, 0, 0};
+  req.W_o << 0, 0, 0, 0, 0, 1e12;
+  const auto big = workspace::vsi_map_generic(m, req);
+  req.W_o << 0, 0, 0, 0, 0, 1;
+  const auto small = workspace::vsi_map_generic(m, req);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(big.status[k], PoseStatus::ill_conditioned);
+    EXPECT_EQ(small.status[k], PoseStatus::ok);
+    // kappa is 1 / (W^T C W): 1e24 times smaller for the 1e12 times larger wrench
+    EXPECT_NEAR(big.value[k] * 1e24 / small.value[k], 1, 1e-9);
+  }
+}
+
+TEST(Status, GalleryLimitsHoldTheirRanges) {
+  // every gallery machine but the 2-UPR-PRU (whose dedicated map kernel knows no limits) has
+  // joint limits; no pose of a 3^n grid over the file's ranges is outside them
+  for (const std::string n : {"2upr-pru", "3-prs", "3ptt-2r", "exechon", "stewart", "tricept"}) {
+    const auto m = gallery(n);
+    EXPECT_EQ(m.has_limits(), n != "2upr-pru") << n;
+    std::vector<std::array<double, 3>> axes;
+    for (const auto& t : m.task) {
+      const double home = t.pose_index >= 0 ? m.home(t.pose_index) : 0.0;
+      const double lo = t.has_range ? t.min : home, hi = t.has_range ? t.max : home;
+      axes.push_back({lo, 0.5 * (lo + hi), hi});
+    }
+    std::size_t N = 1;
+    for (std::size_t k = 0; k < axes.size(); ++k) N *= 3;
+    std::size_t closed = 0;
+    mech::PoseData d;
+    for (std::size_t idx = 0; idx < N; ++idx) {
+      std::vector<double> task;
+      for (std::size_t k = 0, r = idx; k < axes.size(); ++k, r /= 3) task.push_back(axes[k][r % 3]);
+      const PoseStatus s = close(m, task, d);
+      EXPECT_NE(s, PoseStatus::limit) << n << ": " << d.message;
+      closed += s == PoseStatus::ok ? 1 : 0;
+    }
+    // all close but three corners of the 2-UPR-PRU (beta = 40 deg, z = 450 mm: the PRU link is short)
+    EXPECT_EQ(closed, n == "2upr-pru" ? N - 3 : N) << n;
+  }
+  // the 3-PRS "reaches" z = 1200 mm with 500 mm legs only by moving its sliders past their stroke
+  const auto m = gallery("3-prs");
+  mech::PoseData d;
+  ASSERT_EQ(close(m, {1200, 0, 0}, d), PoseStatus::limit) << d.message;
+  EXPECT_TRUE(contains(d.message, "(P) of limb leg1 has actuator value")) << d.message;
+  EXPECT_TRUE(contains(d.message, "its limits [50, 600] mm")) << d.message;
+}
