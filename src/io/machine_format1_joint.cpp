@@ -81,7 +81,7 @@ std::optional<Vec3> axis(Format1Reader& r, const YAML::Node& node, const std::st
 /// `[min, max]` (file units; min <= max) -> internal units.
 bool interval(Format1Reader& r, const YAML::Node& node, const std::string& where, const char* unit, double scale,
               double& lo, double& hi) {
-  if (!node.IsSequence() || node.size() != 2) {
+  if (!node.IsSequence() || node.size() != 2 || !node[0].IsScalar() || !node[1].IsScalar()) {
     r.problem(node, fmt::format("'{}' must be a list [min, max] ({})", where, unit));
     return false;
   }

@@ -94,14 +94,16 @@ sed -e 's/task: \[x, y, z, a, b\]/task: [x, y, z, a, c]/' -e 's/, b: \[-15, 15\]
 expect_exit 2 'cannot all be set' "$PKM" machine check "$TMP/u5_task_c.yaml" --no-figure
 # a map and single poses agree: every pose a map calls unreachable is unreachable alone too
 expect_exit 0 'wrote' "$PKM" vsi-map --machine "$U3" --grid x=-900:900:13 --grid y=-900:900:13 --pose z=500 --wrench $W --out "$TMP/u3map" --no-figures
-python3 - "$PKM" "$U3" "$TMP/u3map/vsi.csv" <<'PY' || { echo "FAIL: map and single poses disagree"; fails=$((fails+1)); }
+python3 - "$PKM" "$U3" "$TMP/u3map/vsi.csv" "$W" <<'PY' || { echo "FAIL: map and single poses disagree"; fails=$((fails+1)); }
 import csv, subprocess, sys
-pkm, machine, path = sys.argv[1:]
+pkm, machine, path, wrench = sys.argv[1:]
 rows = [r for r in csv.DictReader(open(path)) if r["status"] != "ok"]
+assert rows, "the map has no pose that is not ok"
 for r in rows[:6]:
     p = subprocess.run([pkm, "stiffness", "--machine", machine, "--pose", f"x={r['x_mm']},y={r['y_mm']},z=500",
-                        "--wrench", "0,0,1,0,0,0"], capture_output=True, text=True)
-    want = 3
+                        "--wrench", wrench], capture_output=True, text=True)
+    # ill-conditioned: evaluated (exit 0) with a warning; the others are refused (exit 3)
+    want = 0 if r["status"] == "ill-conditioned" else 3
     assert p.returncode == want, (r, p.returncode, p.stderr)
     assert r["status"] in p.stderr, (r, p.stderr)
 PY
