@@ -77,7 +77,7 @@ TEST(Closure, UnreachablePoseIsReportedNamingTaskAndLimb) {
 }
 
 TEST(Closure, ThreeRpsFarPoseIsReachableWithUnlimitedStrokes) {
-  // Format 1 has no joint limits: the 3-RPS legs extend to hypot(rb - rp, 1000) at z = 1000.
+  // A file without joint limits: the 3-RPS legs extend to hypot(rb - rp, 1000) at z = 1000.
   const auto m = test::rps3();
   const auto d = mech::solve_pose(m, {1000.0, 0.0, 0.0});
   for (double a : mech::actuator_values(m, d)) EXPECT_NEAR(a, std::hypot(100.0, 1000.0), 1e-10);
