@@ -242,12 +242,16 @@ bool boundary_singular(const Machine& m, PoseData& d, Work& w, const std::vector
   for (std::size_t i = 0; i < task.size(); ++i)
     if (m.task[i].pose_index >= 0) d.pose(m.task[i].pose_index) = task[i];
   double r = linearise(m, d, w), best = r;
-  for (int it = 0; it < 3 * opt.max_iterations && std::isfinite(r) && r >= opt.tolerance; ++it) {
+  // at a boundary the residual falls linearly (about halving per step); beyond it, it stalls at
+  // the least-squares residual: stop after 4 steps without a 10 % gain
+  for (int it = 0, stalled = 0; it < 3 * opt.max_iterations && std::isfinite(r) && r >= opt.tolerance && stalled < 4;
+       ++it) {
     if (!solve_step(w)) break;
     if ((w.dx.cwiseProduct(w.unit_scale)).cwiseAbs().maxCoeff() > 0.5 * w.L) break;
     apply_step(m, d, w);
     r = linearise(m, d, w);
     if (!(r < 10 * best)) break;
+    stalled = r < 0.9 * best ? 0 : stalled + 1;
     best = std::min(best, r);
   }
   const double tol = std::max(1e3 * opt.tolerance, 1e-10 * w.L);
