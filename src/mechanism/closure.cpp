@@ -234,7 +234,8 @@ bool check_ranks(const Machine& m, PoseData& d, const Work& w, const std::vector
 /// at the solution, where Newton converges only linearly and stalls near round-off above the
 /// tolerance (residual ~1e-11 mm): the loops close, the pose is a boundary singularity, not
 /// unreachable. Returns true (status singular, message naming the limb) when the residual gets
-/// below max(1e3 tolerance, 1e-10 L).
+/// below max(1e3 tolerance, 1e-10 L) and a limb's joint twists are within a relative singular
+/// value of 1e-3 of losing rank there (measured: 4e-8 for the 3-RRR of tests/data at full stretch).
 bool boundary_singular(const Machine& m, PoseData& d, Work& w, const std::vector<double>& task,
                        const ClosureOptions& opt) {
   w.theta = w.theta_acc;
@@ -273,15 +274,14 @@ bool boundary_singular(const Machine& m, PoseData& d, Work& w, const std::vector
       limb = i;
     }
   }
+  // the loops close only where a limb's twists lose rank: a boundary. (A closure that only
+  // converged slowly with every limb regular stays unreachable, as before.)
+  if (!(worst < 1e-3)) return false;
   d.status = PoseStatus::singular;
-  d.message = worst < 1e-3
-                  ? fmt::format("pose {} is singular: limb {} is at full stretch or fold (a boundary singularity of "
-                                "the workspace: the loops close, residual {:.2g} mm, but its joint twists lose rank; "
-                                "relative singular value {:.2g})",
-                                task_text(m, task), m.limbs[limb].name, best, worst)
-                  : fmt::format("pose {} is singular: the loops close (residual {:.2g} mm) only where the closure "
-                                "loses rank (a boundary of the workspace)",
-                                task_text(m, task), best);
+  d.message = fmt::format("pose {} is singular: limb {} is at full stretch or fold (a boundary singularity of the "
+                          "workspace: the loops close, residual {:.2g} mm, but its joint twists lose rank; relative "
+                          "singular value {:.2g})",
+                          task_text(m, task), m.limbs[limb].name, best, worst);
   return true;
 }
 
