@@ -9,6 +9,7 @@
 #include <random>
 
 #include "machines.hpp"
+#include "pkm/io/machine_format1.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/mechanism/sweep.hpp"
@@ -223,6 +224,30 @@ TEST(Closure, NoAllocationOnceSized) {
   g_armed = true;
   int bad = 0;
   for (const auto& t : tasks) bad += mech::close_loops(m, t, d) == PoseStatus::ok ? 0 : 1;
+  g_armed = false;
+  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(g_allocs.load(), 0);
+}
+
+TEST(Closure, NoAllocationWithJointLimits) {
+  // the Stewart platform of the gallery has limits on every joint (U, P, S): checking them after
+  // the closure, and the map kernel vsi() with its conditioning test, allocate nothing
+  auto m = io::load_format1(std::string(PKM_SOURCE_DIR) + "/machines/stewart.yaml");
+  ASSERT_TRUE(m.has_limits());
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  std::vector<std::vector<double>> tasks;
+  for (int i = 0; i < 20; ++i) tasks.push_back({2.0 * i, -1.5 * i, 700.0 + 3 * i, 0.002 * i, -0.001 * i, 0.003 * i});
+  ASSERT_EQ(mech::close_loops(m, tasks[0], d), PoseStatus::ok) << d.message;
+  const Vec6 W(1, 2, 3, 400, 500, 600);
+  double kappa = 0;
+  g_allocs = 0;
+  g_armed = true;
+  int bad = 0;
+  for (const auto& t : tasks) {
+    bad += mech::close_loops(m, t, d) == PoseStatus::ok ? 0 : 1;
+    bad += mech::vsi(m, d, W, kappa) == PoseStatus::ok ? 0 : 1;
+  }
   g_armed = false;
   EXPECT_EQ(bad, 0);
   EXPECT_EQ(g_allocs.load(), 0);
