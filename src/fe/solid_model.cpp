@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -138,6 +139,61 @@ RodMesh read_gmsh_inp(const fs::path& p) {
   return m;
 }
 
+struct RodGeometry {
+  std::string key;   // the shape and element size (with L, the mesh cache key)
+  std::string text;  // the .geo file
+};
+
+// The gmsh description of a rod of `sec`'s shape, z along the axis from 0 to L, x and y the
+// section's local axes (a rectangle's b along x, h along y). Element size: `fraction` of the
+// outer size (diameter, or the shorter side), at most twice a tube or box wall.
+RodGeometry rod_geometry(const beam::Section& sec, double L, double fraction) {
+  using Shape = beam::Section::Shape;
+  RodGeometry g;
+  const char* head = "SetFactory(\"OpenCASCADE\");\n";
+  std::string solid, what;
+  double h = 0;
+  switch (sec.shape) {
+    case Shape::circle:
+      h = fraction * sec.d;
+      what = fmt::format("solid rod d = {} mm", sec.d);
+      solid = fmt::format("Cylinder(1) = {{0, 0, 0, 0, 0, {:.17g}, {:.17g}}};\n", L, 0.5 * sec.d);
+      break;
+    case Shape::tube:
+      h = std::min(fraction * sec.D, 2 * sec.t);
+      what = fmt::format("tube d = {} mm, wall {} mm", sec.D, sec.t);
+      solid = fmt::format("Cylinder(1) = {{0, 0, 0, 0, 0, {0:.17g}, {1:.17g}}};\n"
+                          "Cylinder(2) = {{0, 0, 0, 0, 0, {0:.17g}, {2:.17g}}};\n"
+                          "BooleanDifference(3) = {{ Volume{{1}}; Delete; }}{{ Volume{{2}}; Delete; }};\n",
+                          L, 0.5 * sec.D, 0.5 * sec.D - sec.t);
+      break;
+    case Shape::rectangle:
+      h = fraction * std::min(sec.b, sec.h);
+      what = fmt::format("solid rectangle b = {} mm (local x), h = {} mm (local y)", sec.b, sec.h);
+      solid = fmt::format("Box(1) = {{{:.17g}, {:.17g}, 0, {:.17g}, {:.17g}, {:.17g}}};\n", -0.5 * sec.b, -0.5 * sec.h,
+                          sec.b, sec.h, L);
+      break;
+    case Shape::box:
+      h = std::min(fraction * std::min(sec.b, sec.h), 2 * sec.t);
+      what = fmt::format("box b = {} mm (local x), h = {} mm (local y), wall {} mm", sec.b, sec.h, sec.t);
+      solid = fmt::format("Box(1) = {{{:.17g}, {:.17g}, 0, {:.17g}, {:.17g}, {:.17g}}};\n"
+                          "Box(2) = {{{:.17g}, {:.17g}, 0, {:.17g}, {:.17g}, {:.17g}}};\n"
+                          "BooleanDifference(3) = {{ Volume{{1}}; Delete; }}{{ Volume{{2}}; Delete; }};\n",
+                          -0.5 * sec.b, -0.5 * sec.h, sec.b, sec.h, L, -0.5 * sec.b + sec.t, -0.5 * sec.h + sec.t,
+                          sec.b - 2 * sec.t, sec.h - 2 * sec.t, L);
+      break;
+    case Shape::general:
+      throw InvalidInput("fe: the solid model needs a section with a shape");
+  }
+  const int volume = sec.shape == Shape::tube || sec.shape == Shape::box ? 3 : 1;
+  g.key = fmt::format("{}_{:.12g}_{:.12g}_{:.12g}_{:.12g}_{:.12g}_{:.12g}", static_cast<int>(sec.shape), sec.d, sec.D,
+                      sec.b, sec.h, sec.t, h);
+  g.text = fmt::format("// pkm fe-check: {}, L = {} mm, element size {} mm\n{}{}Physical Volume(1) = {{{}}};\n"
+                       "Mesh.CharacteristicLengthMax = {:.17g};\nMesh.ElementOrder = 2;\nMesh.Optimize = 1;\n",
+                       what, L, h, head, solid, volume, h);
+  return g;
+}
+
 // faces of a C3D10: corners and mid-side nodes (ccx order 5:(1,2) 6:(2,3) 7:(3,1) 8:(1,4) 9:(2,4) 10:(3,4))
 constexpr int kFaces[4][6] = {{0, 1, 2, 4, 5, 6}, {0, 1, 3, 4, 8, 7}, {1, 2, 3, 5, 9, 8}, {0, 2, 3, 6, 9, 7}};
 
@@ -158,9 +214,10 @@ SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, c
             fmt::format("fe: limb {} has neither an elastic segment nor an actuator spring", limb.name));
     for (std::size_t s = 0; s < limb.segments.size(); ++s) {
       const auto& sec = limb.segments[s].section;
-      require(sec.d > 0 && std::isfinite(sec.d),
-              fmt::format("fe: limb {} segment {}: the solid model needs a solid circular section (Section::d > 0); "
-                          "use --model beam for general sections",
+      require(sec.shape != beam::Section::Shape::general,
+              fmt::format("fe: limb {} segment {}: the solid model meshes circles, tubes, rectangles and boxes; a "
+                          "section given by its properties ({{A, I, J}} or {{A, Iy, Iz, J}}) has no shape: use "
+                          "--model beam",
                           limb.name, s + 1));
       limb.segments[s].material.validate(fmt::format("limb {} segment {}", limb.name, s + 1));
     }
@@ -203,19 +260,14 @@ SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, c
     detail::Motion prev_body = base;
     for (std::size_t s = 0; s < limb.segments.size(); ++s) {
       const auto& seg = limb.segments[s];
-      const double L = seg.length(), D = seg.section.d;
+      const double L = seg.length();
       require(std::isfinite(L) && L > 0, fmt::format("limb {} segment {} has zero length", limb.name, s + 1));
-      const double h = element_size_fraction(opt.mesh) * D;
-      const std::string key = fmt::format("{:.12g}_{:.12g}_{:.12g}", D, L, h);
+      const auto geo = rod_geometry(seg.section, L, element_size_fraction(opt.mesh));
+      const std::string key = fmt::format("{}_{:.12g}", geo.key, L);
       ++rod;
       if (!cache.count(key)) {
         const std::string stem = fmt::format("{}_rod{}", opt.job, rod);
-        io::atomic_write(dir / (stem + ".geo"),
-                         fmt::format("// pkm fe-check: solid rod d = {} mm, L = {} mm, element size {} mm\n"
-                                     "SetFactory(\"OpenCASCADE\");\nCylinder(1) = {{0, 0, 0, 0, 0, {:.17g}, {:.17g}}};\n"
-                                     "Physical Volume(1) = {{1}};\nMesh.CharacteristicLengthMax = {:.17g};\n"
-                                     "Mesh.ElementOrder = 2;\nMesh.Optimize = 1;\n",
-                                     D, L, h, L, 0.5 * D, h));
+        io::atomic_write(dir / (stem + ".geo"), geo.text);
         out.mesh_seconds += run_gmsh(gmsh, dir, stem + ".geo", stem + ".inp");
         cache[key] = read_gmsh_inp(dir / (stem + ".inp"));
       }

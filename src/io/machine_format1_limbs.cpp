@@ -1,4 +1,5 @@
 // Format 1: limbs (joints and elastic segments) and the head.
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -75,23 +76,48 @@ std::optional<std::pair<SegmentEnd, Vec3>> read_end(Format1Reader& r, const YAML
   return std::nullopt;
 }
 
-/// `section:` {d}, {d, t} or {A, I, J}, each with optional shear_area (both shear directions).
-std::optional<beam::Section> read_section(Format1Reader& r, const YAML::Node& node, const std::string& where) {
+constexpr const char* kSectionKinds =
+    "{d: D}, {d: D, t: T}, {A: ..., I: ..., J: ...}, {b: B, h: H, y: [...]}, {b: B, h: H, t: T, y: [...]} or "
+    "{A: ..., Iy: ..., Iz: ..., J: ..., y: [...]}";
+
+/// A section as read: its properties and, if given, its y direction (B at home, not yet
+/// checked against the segment).
+struct SectionRead {
+  beam::Section section;
+  bool oriented = false;     ///< rectangle, box or {A, Iy, Iz, J}: needs y
+  std::optional<Vec3> y;     ///< as given
+  YAML::Node y_node;
+};
+
+/// `section:` {d}, {d, t} or {A, I, J} (axisymmetric), {b, h}, {b, h, t} or {A, Iy, Iz, J}
+/// (oriented by y), each with optional shear_area (both shear directions) or, when oriented,
+/// shear_area_y and shear_area_z. In the beam's frame (beam z along the segment, beam x the
+/// section's y, beam y its z): Ix = Iy of the file, Iy = Iz, Asx = shear_area_y, Asy = shear_area_z.
+std::optional<SectionRead> read_section(Format1Reader& r, const YAML::Node& node, const std::string& where) {
   if (!node.IsMap()) {
-    r.problem(node, fmt::format("'{}' must be {{d: D}}, {{d: D, t: T}} or {{A: ..., I: ..., J: ...}}", where));
+    r.problem(node, fmt::format("'{}' must be {}", where, kSectionKinds));
     return std::nullopt;
   }
-  const bool round = node["d"] || node["t"];
-  const bool general = node["A"] || node["I"] || node["J"];
-  if (round && general) {
-    r.problem(node, fmt::format("'{}' takes either d (and t) or A, I, J, not both", where));
+  const bool rect = node["b"] || node["h"];
+  const bool round = node["d"] || (node["t"] && !rect);
+  const bool general = node["A"] || node["I"] || node["J"] || node["Iy"] || node["Iz"];
+  if (int(round) + int(rect) + int(general) > 1) {
+    const char* kinds[3] = {"d (and t)", "b and h (and t)", "A, I (or Iy and Iz) and J"};
+    const int first = round ? 0 : 1, second = general ? 2 : 1;
+    r.problem(node, fmt::format("'{}' takes either {} or {}, not both", where, kinds[first], kinds[second]));
     return std::nullopt;
   }
-  if (!round && !general) {
-    r.problem(node, fmt::format("'{}' must be {{d: D}}, {{d: D, t: T}} or {{A: ..., I: ..., J: ...}}", where));
+  if (!round && !rect && !general) {
+    r.problem(node, fmt::format("'{}' must be {}", where, kSectionKinds));
     return std::nullopt;
   }
-  beam::Section s;
+  if (general && node["I"] && (node["Iy"] || node["Iz"])) {
+    r.problem(node, fmt::format("'{}' takes either I (both bending axes) or Iy and Iz, not both", where));
+    return std::nullopt;
+  }
+  SectionRead out;
+  beam::Section& s = out.section;
+  out.oriented = rect || (general && !node["I"]);
   bool good = true;
   const auto get = [&](const char* k, const char* unit) {
     if (!node[k]) return 0.0;
@@ -99,8 +125,15 @@ std::optional<beam::Section> read_section(Format1Reader& r, const YAML::Node& no
     good = good && v.has_value();
     return v.value_or(0.0);
   };
+  const std::vector<std::string> shear = out.oriented
+                                             ? std::vector<std::string>{"shear_area", "shear_area_y", "shear_area_z", "y"}
+                                             : std::vector<std::string>{"shear_area", "y"};
+  const auto allowed = [&](std::vector<std::string> k) {
+    k.insert(k.end(), shear.begin(), shear.end());
+    return k;
+  };
   if (round) {
-    r.keys(node, where, {"d", "t", "shear_area"}, {"d"});
+    r.keys(node, where, allowed({"d", "t"}), {"d"});
     const double D = get("d", "mm");
     const double T = get("t", "mm");
     if (!good || D == 0) return std::nullopt;
@@ -111,28 +144,64 @@ std::optional<beam::Section> read_section(Format1Reader& r, const YAML::Node& no
         r.problem(node["t"], fmt::format("'{}.t' must be less than d/2 = {} mm (a tube wall), got {} mm", where, D / 2, T));
         return std::nullopt;
       }
-      // Circular tube, inner diameter Di = D - 2T: A = pi/4 (D^2 - Di^2), I = pi/64 (D^4 - Di^4),
-      // J = 2 I (the polar moment, exact torsion constant of a circular tube). d stays 0.
-      const double pi = std::numbers::pi, Di = D - 2 * T;
-      s.A = pi / 4 * (D * D - Di * Di);
-      s.Ix = s.Iy = pi / 64 * (std::pow(D, 4) - std::pow(Di, 4));
-      s.J = 2 * s.Ix;
-      s.Asx = s.Asy = s.A;
+      s = beam::Section::tube(D, T);  // d stays 0: not a solid circle
     }
-  } else {
-    r.keys(node, where, {"A", "I", "J", "shear_area"}, {"A", "I", "J"});
+  } else if (rect) {
+    r.keys(node, where, allowed({"b", "h", "t"}), {"b", "h"});
+    const double B = get("b", "mm"), H = get("h", "mm"), T = get("t", "mm");
+    if (!good || !node["b"] || !node["h"]) return std::nullopt;
+    if (!node["t"]) {
+      s = beam::Section::rectangle(B, H);
+    } else {
+      if (!(2 * T < std::min(B, H))) {
+        r.problem(node["t"], fmt::format("'{}.t' must be less than min(b, h)/2 = {} mm (a box wall), got {} mm", where,
+                                         std::min(B, H) / 2, T));
+        return std::nullopt;
+      }
+      s = beam::Section::box(B, H, T);
+    }
+  } else if (!out.oriented) {
+    r.keys(node, where, allowed({"A", "I", "J"}), {"A", "I", "J"});
     s.A = get("A", "mm^2");
     s.Ix = s.Iy = get("I", "mm^4");
     s.J = get("J", "mm^4");
     s.Asx = s.Asy = s.A;
     if (!good || !node["A"] || !node["I"] || !node["J"]) return std::nullopt;
+  } else {
+    r.keys(node, where, allowed({"A", "Iy", "Iz", "J"}), {"A", "Iy", "Iz", "J"});
+    s.A = get("A", "mm^2");
+    s.Ix = get("Iy", "mm^4");  // the file's Iy (about the section's y = beam x)
+    s.Iy = get("Iz", "mm^4");  // the file's Iz (about the section's z = beam y)
+    s.J = get("J", "mm^4");
+    s.Asx = s.Asy = s.A;
+    if (!good || !node["A"] || !node["Iy"] || !node["Iz"] || !node["J"]) return std::nullopt;
+  }
+  if (node["shear_area"] && (node["shear_area_y"] || node["shear_area_z"])) {
+    r.problem(node, fmt::format("'{}' takes either shear_area (both directions) or shear_area_y and shear_area_z, not both",
+                                where));
+    return std::nullopt;
   }
   if (node["shear_area"]) {
     const double As = get("shear_area", "mm^2");
     if (!good) return std::nullopt;
     s.Asx = s.Asy = As;
   }
-  return s;
+  if (out.oriented) {
+    if (node["shear_area_y"]) s.Asx = get("shear_area_y", "mm^2");
+    if (node["shear_area_z"]) s.Asy = get("shear_area_z", "mm^2");
+    if (!good) return std::nullopt;
+  }
+  if (node["y"]) {
+    out.y_node = node["y"];
+    out.y = r.vec3(node["y"], where + ".y");
+    if (!out.y) return std::nullopt;
+  } else if (out.oriented) {
+    r.problem(node, fmt::format("'{}' needs y: [x, y, z], the direction (B, at home) of the section's y axis, across "
+                                "the segment: a {} section has two bending axes",
+                                where, rect ? (node["t"] ? "box" : "rectangular") : "{A, Iy, Iz, J}"));
+    return std::nullopt;
+  }
+  return out;
 }
 
 std::optional<beam::Material> read_material(Format1Reader& r, const YAML::Node& node, const std::string& where) {
@@ -157,6 +226,7 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
   if (!r.keys(node, where, {"from", "to", "section", "material"}, {"from", "to", "section", "material"})) return;
   bool good = true;
   std::optional<std::pair<SegmentEnd, Vec3>> from, to;
+  std::optional<Vec3> axis;  // unit from -> to at home, when both ends are known
   if (node["from"]) from = read_end(r, node["from"], where + ".from", m, limb, names);
   if (node["to"]) to = read_end(r, node["to"], where + ".to", m, limb, names);
   if (from && to) {
@@ -169,6 +239,8 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
     if (known(s.from) && known(s.to) && !(L > 1e-9)) {
       r.problem(node, fmt::format("'{}' has zero length at home (from and to are the same point)", where));
       good = false;
+    } else if (known(s.from) && known(s.to)) {
+      axis = (to->second - from->second) / L;
     }
   } else {
     good = false;
@@ -176,7 +248,26 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
   if (node["section"]) {
     const auto sec = read_section(r, node["section"], where + ".section");
     good = good && sec.has_value();
-    if (sec) s.section = *sec;
+    if (sec) {
+      s.section = sec->section;
+      if (sec->oriented && axis) {
+        const Vec3 x = *axis;
+        const Vec3 yn = *sec->y - sec->y->dot(x) * x;
+        // across the segment by more than 1e-6 rad (a y within that of the segment has no
+        // meaningful normal part)
+        if (!(sec->y->norm() > 0)) {
+          r.problem(sec->y_node, fmt::format("'{}.section.y' must not be the zero vector", where));
+          good = false;
+        } else if (!(yn.norm() > 1e-6 * sec->y->norm())) {
+          r.problem(sec->y_node, fmt::format("'{}.section.y' [{}, {}, {}] is along the segment (direction [{:.6g}, "
+                                             "{:.6g}, {:.6g}] at home); give a direction across it",
+                                             where, (*sec->y)(0), (*sec->y)(1), (*sec->y)(2), x(0), x(1), x(2)));
+          good = false;
+        } else {
+          s.y = yn.normalized();
+        }
+      }
+    }
   }
   if (node["material"]) {
     const auto mat = read_material(r, node["material"], where + ".material");

@@ -78,7 +78,8 @@ std::vector<stiffness::Limb> stiffness_limbs(const Machine& m, const PoseData& d
       require((b.p1 - b.p0).norm() > 1e-9 * Lm,
               fmt::format("limb {}: a segment{} has zero length at this pose", L.name,
                           sg->place.str().empty() ? "" : " (" + sg->place.str() + ")"));
-      b.x_hint = (b.p1 - b.p0).normalized().unitOrthogonal();
+      b.x_hint = sg->oriented() ? section_y(*sg, s, Mat3(d.R * d.work->R_home.transpose()))
+                                : Vec3((b.p1 - b.p0).normalized().unitOrthogonal());
       b.section = sg->section;
       b.material = sg->material;
       out_limb.segments.push_back(b);

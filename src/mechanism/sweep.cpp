@@ -16,6 +16,7 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
   using Compliance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   using Transposed = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
   Mat6 K_O = Mat6::Zero();
+  const Mat3 R_platform = d.R * w.R_home.transpose();
   LimbState s;
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const Limb& L = m.limbs[i];
@@ -32,7 +33,8 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
                               : Vec3(d.p + d.R * sg.to.platform_point);
       const double len = b.length();
       if (!(len > 1e-9 * w.L)) return PoseStatus::singular;
-      b.x_hint = (b.p1 - b.p0).unitOrthogonal();  // any normal: format-1 sections are axisymmetric
+      // the section's y turned with its link; any normal for an axisymmetric section
+      b.x_hint = sg.oriented() ? section_y(sg, s, R_platform) : Vec3((b.p1 - b.p0).unitOrthogonal());
       const auto G = beam::cantilever_compliance(len, beam::section_compliance(sg.section, sg.material));
       C += beam::segment_compliance(b.p0, b.local_frame(), G, s.W_O);
     }

@@ -31,13 +31,15 @@ void limb_state(const Machine& m, int i, const double* v, const Vec3& c, double 
   s.T.resize(6, n);
   s.actuated_col = -1;
   int k = 0;
-  walk_limb(limb, v, [&](int j, const Joint& J, const Motion& G, const JointFrame& f, const double*) {
+  const Motion last = walk_limb(limb, v, [&](int j, const Joint& J, const Motion& G, const JointFrame& f, const double*) {
+    if (j > 0) s.link_R[static_cast<std::size_t>(j - 1)] = G.R;  // the link between joints j - 1 and j
     if (j == limb.actuated) s.actuated_col = k;
     s.frames[static_cast<std::size_t>(j)] = f;
     s.col[static_cast<std::size_t>(j)] = k;
     joint_twists(J, G, f, s.T.middleCols(k, freedoms(J.type)));
     k += freedoms(J.type);
   });
+  if (!limb.joints.empty()) s.link_R[limb.joints.size() - 1] = last.R;
   ScaledT A(n, 6), P(n > 0 && s.actuated_col >= 0 ? n - 1 : n, 6);
   for (int q = 0, r = 0; q < n; ++q) {
     A.row(q) = scaled_twist(s.T.col(q), c, L).transpose();

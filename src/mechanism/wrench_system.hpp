@@ -14,6 +14,7 @@ namespace pkm::mechanism {
 struct LimbState {
   LimbTwists T;                                   ///< joint twists about O, 6 x freedoms
   std::array<JointFrame, kMaxLimbFreedoms> frames;  ///< per joint
+  std::array<Mat3, kMaxLimbFreedoms> link_R;        ///< per joint: rotation from home of the link after it
   std::array<int, kMaxLimbFreedoms> col{};          ///< first freedom of each joint
   int actuated_col = -1;
   spatial::ScrewSet W_O;  ///< [actuation wrench (unit work on the actuated twist); constraint wrenches]
@@ -21,6 +22,13 @@ struct LimbState {
   int rank_all = 0, rank_passive = 0;
   bool actuation_ok = true;  ///< false when the actuated twist lies in the span of the passive ones
 };
+
+/// The section's y of an oriented segment at the current configuration (B, not normalised):
+/// its home y turned by the link after its `from` joint, or by the platform's rotation from
+/// home `R_platform` (d.R R_home^T) for a platform point.
+inline Vec3 section_y(const Segment& sg, const LimbState& s, const Mat3& R_platform) {
+  return sg.from.joint >= 0 ? Vec3(s.link_R[static_cast<std::size_t>(sg.from.joint)] * sg.y) : Vec3(R_platform * sg.y);
+}
 
 /// Twists, frames and wrench basis of limb `i` at the joint values v (d.q layout), about O;
 /// the rank tests are done about c (mm) with lengths scaled by L (mm). Constraint wrenches are

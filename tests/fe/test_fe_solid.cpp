@@ -75,6 +75,6 @@ TEST(FeSolid, NeedsCircularSectionsAndGmsh) {
     EXPECT_NE(std::string(e.what()).find("gmsh"), std::string::npos);
   }
   opt.gmsh.clear();
-  c.limbs[0].segments[0].section.d = 0;  // a general section
+  c.limbs[0].segments[0].section.shape = beam::Section::Shape::general;  // properties only, no shape
   EXPECT_THROW(fe::solve(c.limbs, c.kin.o, c.W, opt, dir_for("square")), InvalidInput);
 }

@@ -401,3 +401,106 @@ TEST(MachineFormat1, RandomEditsLoadOrThrowInvalidInput) {
   EXPECT_GT(rejected, 1000);
   EXPECT_GT(loaded, 20);
 }
+
+// Sections with two bending axes: the derived values in the beam's frame (beam x = the
+// section's y: Ix = the file's Iy, Iy = its Iz, Asx = shear_area_y, Asy = shear_area_z), the
+// home y (its component along the segment removed), and y on axisymmetric sections.
+TEST(MachineFormat1, OrientedSectionsDerivedValuesAndY) {
+  const auto section_of = [](const std::string& sec) {
+    const std::string t = replaced(kGood, "section: {d: d}", "section: " + sec);
+    return io::parse_format1(t, "t.yaml", {}).limbs.at(0).segments.at(0);
+  };
+  const Vec3 x = Vec3(-1, 0, 1).normalized();  // R1 -> S1 at home
+  {
+    const auto s = section_of("{b: 30, h: 20, y: [0, 2, 0]}");
+    EXPECT_EQ(s.section.shape, beam::Section::Shape::rectangle);
+    EXPECT_EQ(s.section.A, 600.0);
+    EXPECT_EQ(s.section.Ix, 20000.0);  // the file's Iy = b h^3/12
+    EXPECT_EQ(s.section.Iy, 45000.0);  // its Iz = h b^3/12
+    EXPECT_NEAR(s.section.J, 46953.08641975308, 1e-9);  // l s^3 (1/3 - 0.21 (s/l)(1 - (s/l)^4/12))
+    EXPECT_EQ(s.section.Asx, 600.0);
+    EXPECT_EQ(s.section.Asy, 600.0);
+    EXPECT_EQ(s.y, Vec3(0, 1, 0));
+    EXPECT_TRUE(s.oriented());
+  }
+  {
+    // y = [1, 1, 0]: minus its part along x, (y.x) x = [0.5, 0, -0.5], leaves [0.5, 1, 0.5]
+    const auto s = section_of("{b: 40, h: 30, t: 3, y: [1, 1, 0], shear_area_y: 200, shear_area_z: 150}");
+    EXPECT_EQ(s.section.shape, beam::Section::Shape::box);
+    EXPECT_EQ(s.section.A, 384.0);
+    EXPECT_EQ(s.section.Ix, 50832.0);
+    EXPECT_EQ(s.section.Iy, 81392.0);
+    EXPECT_NEAR(s.section.J, 93562.59375, 1e-9);  // Bredt: 2 t (b - t)^2 (h - t)^2 / (b + h - 2 t)
+    EXPECT_EQ(s.section.Asx, 200.0);
+    EXPECT_EQ(s.section.Asy, 150.0);
+    EXPECT_NEAR((s.y - Vec3(0.5, 1, 0.5) / std::sqrt(1.5)).norm(), 0, 4e-16);
+    EXPECT_NEAR(s.y.dot(x), 0, 4e-16);
+  }
+  {
+    const auto s = section_of("{A: 500, Iy: 3000, Iz: 7000, J: 2000, y: [0, 0, 1], shear_area: 450}");
+    EXPECT_EQ(s.section.shape, beam::Section::Shape::general);
+    EXPECT_EQ(s.section.A, 500.0);
+    EXPECT_EQ(s.section.Ix, 3000.0);
+    EXPECT_EQ(s.section.Iy, 7000.0);
+    EXPECT_EQ(s.section.J, 2000.0);
+    EXPECT_EQ(s.section.Asx, 450.0);
+    EXPECT_EQ(s.section.Asy, 450.0);
+    EXPECT_NEAR((s.y - Vec3(1, 0, 1).normalized()).norm(), 0, 4e-16);
+  }
+  {
+    const auto s = section_of("{A: 500, Iy: 3000, Iz: 7000, J: 2000, y: [0, 1, 0], shear_area_z: 300}");
+    EXPECT_EQ(s.section.Asx, 500.0);  // shear_area_y defaults to A
+    EXPECT_EQ(s.section.Asy, 300.0);
+  }
+  // y on a circle, tube or {A, I, J} changes nothing, even along the segment
+  for (const auto& [plain, with_y] : std::vector<std::pair<std::string, std::string>>{
+           {"{d: d}", "{d: d, y: [-1, 0, 1]}"},
+           {"{d: d, t: 2}", "{d: d, t: 2, y: [0, 1, 0]}"},
+           {"{A: 10, I: 20, J: 30}", "{A: 10, I: 20, J: 30, y: [1, 0, 0]}"}}) {
+    const auto a = section_of(plain), b = section_of(with_y);
+    EXPECT_FALSE(b.oriented()) << with_y;
+    EXPECT_EQ(b.y, Vec3::Zero());
+    EXPECT_EQ(a.section.A, b.section.A);
+    EXPECT_EQ(a.section.Ix, b.section.Ix);
+    EXPECT_EQ(a.section.Iy, b.section.Iy);
+    EXPECT_EQ(a.section.J, b.section.J);
+    EXPECT_EQ(a.section.Asx, b.section.Asx);
+    EXPECT_EQ(a.section.shape, b.section.shape);
+  }
+  EXPECT_EQ(section_of("{d: d}").section.shape, beam::Section::Shape::circle);
+  EXPECT_EQ(section_of("{d: d, t: 2}").section.shape, beam::Section::Shape::tube);
+  EXPECT_EQ(section_of("{d: d, t: 2}").section.D, 20.0);
+  EXPECT_EQ(section_of("{A: 10, I: 20, J: 30}").section.shape, beam::Section::Shape::general);
+}
+
+TEST(MachineFormat1, BadOrientedSectionsNamePlaceAndProblem) {
+  const BadCase cases[] = {
+      {"y along the segment", "{d: d}", "{b: 30, h: 20, y: [-2, 0, 2]}", "[-2, 0, 2]", "is along the segment"},
+      {"y zero", "{d: d}", "{b: 30, h: 20, y: [0, 0, 0]}", "[0, 0, 0]", "must not be the zero vector"},
+      {"general y along", "{d: d}", "{A: 5, Iy: 3, Iz: 4, J: 1, y: [1, 0, -1]}", "[1, 0, -1]", "is along the segment"},
+      {"rectangle without y", "{d: d}", "{b: 30, h: 20}", "{b: 30", "needs y: [x, y, z]"},
+      {"box without y", "{d: d}", "{b: 30, h: 20, t: 2}", "{b: 30", "a box section has two bending axes"},
+      {"general without y", "{d: d}", "{A: 5, Iy: 3, Iz: 4, J: 1}", "{A: 5", "needs y"},
+      {"negative b", "{d: d}", "{b: -30, h: 20, y: [0, 1, 0]}", "-30", "section.b' must be positive"},
+      {"zero h", "{d: d}", "{b: 30, h: 0, y: [0, 1, 0]}", "0, y: [0, 1, 0]}", "section.h' must be positive"},
+      {"h missing", "{d: d}", "{b: 30, y: [0, 1, 0]}", "{b: 30", "missing the key 'h'"},
+      {"box wall too thick", "{d: d}", "{b: 30, h: 20, t: 10, y: [0, 1, 0]}", "10, y: [", "less than min(b, h)/2 = 10 mm"},
+      {"box wall negative", "{d: d}", "{b: 30, h: 20, t: -1, y: [0, 1, 0]}", "-1, y", "section.t' must be positive"},
+      {"I with Iy", "{d: d}", "{A: 5, I: 3, Iy: 3, J: 1, y: [0, 1, 0]}", "{A: 5", "either I (both bending axes) or Iy and Iz"},
+      {"Iz missing", "{d: d}", "{A: 5, Iy: 3, J: 1, y: [0, 1, 0]}", "{A: 5", "missing the key 'Iz'"},
+      {"b with d", "{d: d}", "{d: d, b: 3, h: 2, y: [0, 1, 0]}", "{d: d, b", "either d (and t) or b and h (and t), not both"},
+      {"b with A", "{d: d}", "{A: 5, b: 3, h: 2, y: [0, 1, 0]}", "{A: 5, b", "either b and h (and t) or A, I (or Iy and Iz) and J, not both"},
+      {"both shear forms", "{d: d}", "{b: 30, h: 20, y: [0, 1, 0], shear_area: 5, shear_area_y: 4}", "{b: 30",
+       "either shear_area (both directions) or shear_area_y"},
+      {"shear_area_y on a circle", "{d: d}", "{d: d, shear_area_y: 4}", "shear_area_y", "unknown key 'shear_area_y'"},
+      {"y of 2", "{d: d}", "{b: 30, h: 20, y: [0, 1]}", "[0, 1]", "list of 3 numbers"},
+      {"y on a circle not numbers", "{d: d}", "{d: d, y: [0, q, 1]}", "q, 1", "unknown name 'q'"},
+  };
+  for (const auto& c : cases) {
+    const std::string bad = replaced(kGood, c.from, c.to);
+    const std::string e = error_of(bad);
+    const std::string anchor_place = place_of(bad, c.anchor);
+    EXPECT_TRUE(line_with(e, anchor_place, c.phrase))
+        << c.what << ": expected a line with '" << anchor_place << "' and '" << c.phrase << "', got:\n" << e;
+  }
+}

@@ -1,6 +1,7 @@
 #pragma once
 // Generic machines written by hand in C++ for the mechanism tests: the spec's 3-RPS example,
 // the 2-UPR-PRU of seed 000, and a 6-UPS Stewart-Gough platform with rigid legs.
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 
@@ -143,6 +144,36 @@ inline mechanism::Machine stewart(const Stewart& s) {
                 joint("S" + n, JointType::S, A, Vec3::UnitZ())};
     set_actuated(l);
     m.limbs.push_back(l);
+  }
+  return m;
+}
+
+/// The machine with every segment given a section with two bending axes (a rectangle, a box and
+/// a general {A, Iy, Iz, J} in turn) whose y at home is the normal part of `hint` rotated by
+/// 40 deg per segment about the segment. `legs`: first add a segment from the first joint to
+/// the last to every limb that has none (the Stewart's rigid legs). Home angles must be zero.
+inline mechanism::Machine oriented(mechanism::Machine m, bool legs = false, const Vec3& hint = Vec3(0.2, 0.3, 1.0)) {
+  int n = 0;
+  for (auto& l : m.limbs) {
+    if (legs && l.segments.empty()) l.segments = {segment(0, static_cast<int>(l.joints.size()) - 1, 30, 210000, 80000)};
+    for (auto& sg : l.segments) {
+      const auto point = [&](const mechanism::SegmentEnd& e) {
+        return e.joint >= 0 ? l.joints[static_cast<std::size_t>(e.joint)].at : Vec3(m.home.head<3>() + e.platform_point);
+      };
+      const Vec3 x = (point(sg.to) - point(sg.from)).normalized();
+      const Vec3 y0 = (hint - hint.dot(x) * x).normalized();
+      sg.y = Eigen::AngleAxisd(0.7 * n, x) * y0;
+      if (n % 3 == 0) {
+        sg.section = beam::Section::rectangle(36, 20);
+      } else if (n % 3 == 1) {
+        sg.section = beam::Section::box(44, 30, 3);
+      } else {
+        sg.section = beam::Section();
+        sg.section.A = 500, sg.section.Ix = 9000, sg.section.Iy = 31000, sg.section.J = 6000;
+        sg.section.Asx = 420, sg.section.Asy = 260;
+      }
+      ++n;
+    }
   }
   return m;
 }

@@ -232,7 +232,9 @@ TEST(Closure, VsiEqualsEvaluateWithoutAllocation) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> ang(-35 * units::deg, 35 * units::deg), z(310, 420), u(-1, 1);
   const auto gs = test::stewart_geometry();
-  const mech::Machine machines[3] = {test::upr_pru(), test::rps3(), test::stewart(gs)};
+  // with sections that face a way (the section's y turned with the link after `from`) too
+  const mech::Machine machines[5] = {test::upr_pru(), test::rps3(), test::stewart(gs), test::oriented(test::rps3()),
+                                     test::oriented(test::stewart(gs), true)};
   double worst = 0;
   for (const auto& m : machines) {
     mech::PoseData d;

@@ -205,3 +205,37 @@ TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
     EXPECT_NEAR(std::abs(l.base_joint.slides[0].normalized().dot(axis)), 1.0, 1e-12);
   }
 }
+
+TEST(StiffnessLimbs, SectionYTurnsWithTheLinkAfterFrom) {
+  // 3-RPS with oriented legs: each leg's y turns with the link after its R joint (a rotation by
+  // the joint's value about its fixed axis); a segment written from the platform's S centre to
+  // the R joint turns with the platform instead.
+  auto m = test::oriented(test::rps3());
+  auto& sg = m.limbs[2].segments[0];  // leg 3 written from the platform to the R joint
+  const Vec3 pp = m.limbs[2].joints[2].at - Vec3(0, 0, 300);
+  sg.from.joint = -1;
+  sg.from.platform_point = pp;
+  sg.to.joint = 0;
+  sg.y = -sg.y;  // facing the same way about the reversed segment: x and y reversed, z kept
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> z(270, 370), ang(-15 * units::deg, 15 * units::deg);
+  double worst = 0, turned = 0;
+  for (int n = 0; n < 10; ++n) {
+    const auto d = mech::solve_pose(m, {z(rng), ang(rng), ang(rng)});
+    const auto limbs = mech::stiffness_limbs(m, d);
+    for (int i = 0; i < 3; ++i) {
+      const auto& L = m.limbs[static_cast<std::size_t>(i)];
+      const auto& seg = limbs[static_cast<std::size_t>(i)].segments.at(0);
+      const Mat3 R = i < 2 ? Mat3(Eigen::AngleAxisd(d.q[static_cast<std::size_t>(i)][0], L.joints[0].axis)) : d.R;
+      const Vec3 x = (seg.p1 - seg.p0).normalized();
+      const Vec3 y = R * L.segments[0].y;
+      const Vec3 want = (y - y.dot(x) * x).normalized();
+      const Mat3 F = seg.local_frame();
+      worst = std::max(worst, (F.col(0) - want).norm());
+      turned = std::max(turned, (F.col(0) - L.segments[0].y).norm());
+      EXPECT_LT((F.col(0) - want).norm(), 1e-14) << "leg " << i + 1;  // round-off of a rotation and a projection
+    }
+  }
+  std::printf("section y against its link's rotation: worst %.2e (the y turned by up to %.2f)\n", worst, turned);
+  EXPECT_GT(turned, 0.05);  // the poses turn the legs enough to see a frame left at home
+}

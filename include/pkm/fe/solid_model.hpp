@@ -18,7 +18,8 @@ struct SolidOptions {
   std::string job = "pkm_fe";  ///< mesh files are <job>_rod<k>.geo/.inp in the work folder
 };
 
-/// Element size of a mesh level, as a fraction of the rod diameter.
+/// Element size of a mesh level, as a fraction of the rod's outer size (diameter, or a
+/// rectangle's shorter side; a tube or box takes at most twice its wall).
 double element_size_fraction(Mesh m);
 
 struct SolidDeck {
@@ -26,9 +27,10 @@ struct SolidDeck {
   double mesh_seconds = 0;  ///< wall time of gmsh
 };
 
-/// Meshes each segment (its section must be a solid circle: Section::d > 0) with gmsh in
-/// `dir`, places it, and couples its end faces to the joints (see model.hpp for the platform
-/// and joints). Throws InvalidInput for a non-circular section, ToolError (2) if gmsh is
+/// Meshes each segment (its section must have a shape: circle, tube, rectangle or box) with
+/// gmsh in `dir`, oriented by the segment's local frame, places it, and couples its end faces
+/// to the joints (see model.hpp for the platform and joints). Throws InvalidInput for a
+/// section given only by its properties (Section::Shape::general), ToolError (2) if gmsh is
 /// missing, ToolError (3) if meshing fails.
 SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, const SolidOptions& opt,
                      const std::filesystem::path& dir);

@@ -62,11 +62,20 @@ struct SegmentEnd {
 };
 
 /// A straight elastic beam between two points of a limb, taken at the current configuration.
+/// Its section frame: x along from -> to, y = `y` (at home) carried by the link that follows
+/// the `from` joint (by the platform for a platform point), with its x component removed,
+/// z = x cross y. In the beam's local frame (beam::Segment) that is beam z = x, beam x = y,
+/// beam y = z: section.Ix resists bending about y, section.Iy about z, Asx is the shear area
+/// along y, Asy along z.
 struct Segment {
   SegmentEnd from, to;
   beam::Section section;   ///< A, shear areas (default A), I (both bending axes), J
   beam::Material material;
+  /// Unit direction of the section's y at home (B), normal to the segment at home; zero for an
+  /// axisymmetric section (circle, tube, {A, I, J}), which takes any normal.
+  Vec3 y = Vec3::Zero();
   Place place;
+  bool oriented() const { return y.squaredNorm() > 0; }
 };
 
 struct Limb {

@@ -1,0 +1,134 @@
+// Sections with two bending axes in both finite-element models: a clamped cantilever of each
+// section (rectangle, box, general {A, Iy, Iz, J}), inclined and facing a given way, against the
+// closed forms (beam model) and against the analytic model (solid model, gmsh).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "pkm/fe/check.hpp"
+#include "support/tolerances.hpp"
+
+namespace fs = std::filesystem;
+using namespace pkm;
+
+namespace {
+
+fs::path work_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_sections_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+// A clamped cantilever p0 -> p1 as a one-limb "machine" (W_O = I: the limb carries every
+// wrench), its section's y the normal part of y_given (the beam's x hint).
+std::vector<stiffness::Limb> cantilever(const Vec3& p0, const Vec3& p1, const Vec3& y_given, const beam::Section& s) {
+  stiffness::Limb L;
+  L.name = "cantilever";
+  L.W_O = Mat6::Identity();
+  beam::Segment seg;
+  seg.p0 = p0;
+  seg.p1 = p1;
+  seg.x_hint = y_given;
+  seg.section = s;
+  seg.material = {210000.0, 80000.0};
+  L.segments = {seg};
+  L.base_joint = {"clamp", p0, {}, {}};
+  L.tip_joint = {"clamp", p1, {}, {}};
+  return {L};
+}
+
+struct Axes {
+  Vec3 x, y, z;  // the spec's section frame
+};
+Axes axes(const Vec3& p0, const Vec3& p1, const Vec3& y_given) {
+  Axes a;
+  a.x = (p1 - p0).normalized();
+  a.y = (y_given - y_given.dot(a.x) * a.x).normalized();
+  a.z = a.x.cross(a.y);
+  return a;
+}
+// u^T C u for a force (or a couple) along u at o
+double along(const Mat6& C, const Vec3& u, bool couple) {
+  Vec6 w = Vec6::Zero();
+  (couple ? w.tail<3>() : w.head<3>()) = u;
+  return w.dot(C * w);
+}
+
+struct Case {
+  const char* name;
+  beam::Section s;
+  double Iy, Iz, Asy, Asz;  // the spec's values
+};
+std::vector<Case> cases() {
+  beam::Section gen;  // {A: 500, Iy: 3000, Iz: 7000, J: 2000, shear_area_y: 400, shear_area_z: 300}
+  gen.A = 500, gen.Ix = 3000, gen.Iy = 7000, gen.J = 2000, gen.Asx = 400, gen.Asy = 300;
+  return {{"rectangle 30 x 20", beam::Section::rectangle(30, 20), 20000, 45000, 600, 600},
+          {"box 40 x 30 x 3", beam::Section::box(40, 30, 3), 50832, 81392, 384, 384},
+          {"general", gen, 3000, 7000, 400, 300}};
+}
+
+}  // namespace
+
+// Beam model: tip deflection P L^3/(3 E I) + P L/(G As) along the section's y (bending about z)
+// and z (about y), axial P L/(E A), twist T L/(G J) (J < Ix + Iy: the twist spring of the deck),
+// rotations M L/(E I).
+TEST(FeSections, BeamCantileverOfEachSectionMatchesClosedForms) {
+  const Vec3 p0(10, -20, 5), p1(150, 220, -310), y_given(0.3, 0.9, 0.8);
+  const double L = (p1 - p0).norm(), E = 210000, G = 80000;
+  const Axes a = axes(p0, p1, y_given);
+  double worst = 0;
+  int k = 0;
+  for (const auto& c : cases()) {
+    const auto limbs = cantilever(p0, p1, y_given, c.s);
+    const auto r = fe::solve(limbs, p1, Vec6::Unit(0), {}, work_dir(fmt::format("beam{}", k++)));
+    const double want[6] = {L / (E * c.s.A),
+                            L * L * L / (3 * E * c.Iz) + L / (G * c.Asy),
+                            L * L * L / (3 * E * c.Iy) + L / (G * c.Asz),
+                            L / (G * c.s.J),
+                            L / (E * c.Iy),
+                            L / (E * c.Iz)};
+    const double got[6] = {along(r.C_o, a.x, false), along(r.C_o, a.y, false), along(r.C_o, a.z, false),
+                           along(r.C_o, a.x, true),  along(r.C_o, a.y, true),  along(r.C_o, a.z, true)};
+    for (int i = 0; i < 6; ++i) {
+      const double e = std::abs(got[i] - want[i]) / want[i];
+      worst = std::max(worst, e);
+      EXPECT_LT(e, test::tol::fe::beam_cantilever) << c.name << " entry " << i << ": fe " << got[i] << ", closed form " << want[i];
+    }
+  }
+  std::printf("[fe sections] beam cantilevers: worst relative error against the closed forms %.2e\n", worst);
+}
+
+// Solid model (gmsh C3D10, coarse, distributing end faces) of a slender rectangular and a box
+// cantilever against the analytic (Timoshenko, shear area A) model: bending in both planes, axial
+// and torsion agree to a few per cent (solid vs beam theory: shear factor, end faces, mesh).
+TEST(FeSections, SolidRectangleAndBoxCantileversAgreeWithTheAnalytic) {
+  const Vec3 p0(0, 0, 0), p1(100, 300, 200), y_given(0, 0, 1);
+  const Axes a = axes(p0, p1, y_given);
+  fe::Options opt;
+  opt.model = fe::ModelKind::solid;
+  opt.mesh = fe::Mesh::coarse;
+  const beam::Section sections[2] = {beam::Section::rectangle(30, 20), beam::Section::box(40, 30, 3)};
+  const double bound[2] = {0.03, 0.05};  // measured: see the printout (set just above)
+  for (int k = 0; k < 2; ++k) {
+    const auto limbs = cantilever(p0, p1, y_given, sections[k]);
+    const auto c = fe::compare(limbs, p1, Vec6::Unit(0), opt, work_dir(fmt::format("solid{}", k)));
+    const Mat6& F = c.fe.C_o;
+    const Mat6& A = c.analytic.C_o;
+    double worst = 0;
+    const Vec3 dirs[3] = {a.x, a.y, a.z};
+    for (int couple = 0; couple < 2; ++couple)
+      for (const auto& u : dirs) {
+        const double f = along(F, u, couple), an = along(A, u, couple);
+        worst = std::max(worst, std::abs(f - an) / an);
+        EXPECT_NEAR(f, an, bound[k] * an) << (k ? "box" : "rectangle") << (couple ? " couple" : " force");
+      }
+    // the two bending directions are told apart (b along y: a force along z bends about y, the
+    // smaller I), in the solid as in the analytic model
+    EXPECT_GT(along(A, a.z, false), 1.3 * along(A, a.y, false));
+    EXPECT_GT(along(F, a.z, false), 1.3 * along(F, a.y, false));
+    std::printf("[fe sections] solid %s: %zu nodes, worst relative difference to the analytic %.2e\n",
+                k ? "box" : "rectangle", c.fe.nodes, worst);
+  }
+}
