@@ -40,8 +40,8 @@ import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 9 and all(r["status"] == "ok" for r in rows), rows
 single = json.load(open(sys.argv[2]))["vsi"]
-r = [r for r in rows if float(r["a"]) == 10 and float(r["b"]) == -10][0]
-k = [v for key, v in r.items() if key.startswith("vsi")][0]
+r = [r for r in rows if float(r["a_deg"]) == 10 and float(r["b_deg"]) == -10][0]
+k = r["vsi"]
 assert abs(float(k) / single - 1) < 1e-9, (k, single)
 PY
 
@@ -58,7 +58,7 @@ if command -v gmsh >/dev/null 2>&1; then
   python3 - "$TMP/stdout" <<'PY' || { echo "FAIL: fe-check solid of oriented legs"; fails=$((fails+1)); }
 import json, sys
 e = json.load(open(sys.argv[1]))["max_relative_error"]
-# solid against beam theory (shear factor, end faces, coarse mesh): measured SOLID_MEASURED
+# solid against beam theory (shear factor, end faces, coarse mesh): measured 3.1 % (dz)
 assert e["deformation"] < 0.05, e
 PY
   grep -q "Box(2)" "$TMP"/fes/*rod*.geo || { echo "FAIL: no box meshed"; fails=$((fails+1)); }

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "pkm/fe/check.hpp"
-#include "support/tolerances.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
@@ -55,6 +54,16 @@ double along(const Mat6& C, const Vec3& u, bool couple) {
   (couple ? w.tail<3>() : w.head<3>()) = u;
   return w.dot(C * w);
 }
+// |u|^T |C| |u|: the size of the terms that sum to along() (ccx prints each entry of C to 7
+// digits: a small compliance along u, the axial one, sums entries of the bending one's size)
+double along_scale(const Mat6& C, const Vec3& u, bool couple) {
+  Vec6 w = Vec6::Zero();
+  (couple ? w.tail<3>() : w.head<3>()) = u.cwiseAbs();
+  return w.dot(C.cwiseAbs() * w);
+}
+
+// ccx's 7 printed digits: measured 2.0e-7 (worst of the 18 entries), the bound just above
+constexpr double kBeamClosedForm = 5e-7;
 
 struct Case {
   const char* name;
@@ -71,7 +80,7 @@ std::vector<Case> cases() {
 
 }  // namespace
 
-// Beam model: tip deflection P L^3/(3 E I) + P L/(G As) along the section's y (bending about z)
+// Beam model (errors relative to the size of the entries summed, see along_scale): tip deflection P L^3/(3 E I) + P L/(G As) along the section's y (bending about z)
 // and z (about y), axial P L/(E A), twist T L/(G J) (J < Ix + Iy: the twist spring of the deck),
 // rotations M L/(E I).
 TEST(FeSections, BeamCantileverOfEachSectionMatchesClosedForms) {
@@ -92,15 +101,15 @@ TEST(FeSections, BeamCantileverOfEachSectionMatchesClosedForms) {
     const double got[6] = {along(r.C_o, a.x, false), along(r.C_o, a.y, false), along(r.C_o, a.z, false),
                            along(r.C_o, a.x, true),  along(r.C_o, a.y, true),  along(r.C_o, a.z, true)};
     for (int i = 0; i < 6; ++i) {
-      const double e = std::abs(got[i] - want[i]) / want[i];
+      const double e = std::abs(got[i] - want[i]) / along_scale(r.C_o, i % 3 == 0 ? a.x : i % 3 == 1 ? a.y : a.z, i >= 3);
       worst = std::max(worst, e);
-      EXPECT_LT(e, test::tol::fe::beam_cantilever) << c.name << " entry " << i << ": fe " << got[i] << ", closed form " << want[i];
+      EXPECT_LT(e, kBeamClosedForm) << c.name << " entry " << i << ": fe " << got[i] << ", closed form " << want[i];
     }
   }
   std::printf("[fe sections] beam cantilevers: worst relative error against the closed forms %.2e\n", worst);
 }
 
-// Solid model (gmsh C3D10, coarse, distributing end faces) of a slender rectangular and a box
+// Solid model (gmsh C3D10, coarse, distributing end faces; about a minute) of a slender rectangular and a box
 // cantilever against the analytic (Timoshenko, shear area A) model: bending in both planes, axial
 // and torsion agree to a few per cent (solid vs beam theory: shear factor, end faces, mesh).
 TEST(FeSections, SolidRectangleAndBoxCantileversAgreeWithTheAnalytic) {
@@ -109,8 +118,10 @@ TEST(FeSections, SolidRectangleAndBoxCantileversAgreeWithTheAnalytic) {
   fe::Options opt;
   opt.model = fe::ModelKind::solid;
   opt.mesh = fe::Mesh::coarse;
-  const beam::Section sections[2] = {beam::Section::rectangle(30, 20), beam::Section::box(40, 30, 3)};
-  const double bound[2] = {0.03, 0.05};  // measured: see the printout (set just above)
+  const beam::Section sections[2] = {beam::Section::rectangle(30, 20), beam::Section::box(40, 30, 5)};
+  // measured (coarse mesh): rectangle 1.17 % (torsion; bending 0.08-0.12 %), box 4.16 % (torsion:
+  // Bredt's midline J is 4 % soft for a 5 mm wall in 40 x 30; bending 0.8-1.1 %); bounds just above
+  const double bound[2] = {0.015, 0.05};
   for (int k = 0; k < 2; ++k) {
     const auto limbs = cantilever(p0, p1, y_given, sections[k]);
     const auto c = fe::compare(limbs, p1, Vec6::Unit(0), opt, work_dir(fmt::format("solid{}", k)));
@@ -122,6 +133,8 @@ TEST(FeSections, SolidRectangleAndBoxCantileversAgreeWithTheAnalytic) {
       for (const auto& u : dirs) {
         const double f = along(F, u, couple), an = along(A, u, couple);
         worst = std::max(worst, std::abs(f - an) / an);
+        std::printf("  %s %s: solid %.6e, analytic %.6e, %+.2f %%\n", k ? "box" : "rectangle", couple ? "couple" : "force",
+                    f, an, 100 * (f - an) / an);
         EXPECT_NEAR(f, an, bound[k] * an) << (k ? "box" : "rectangle") << (couple ? " couple" : " force");
       }
     // the two bending directions are told apart (b along y: a force along z bends about y, the

@@ -239,3 +239,31 @@ TEST(StiffnessLimbs, SectionYTurnsWithTheLinkAfterFrom) {
   std::printf("section y against its link's rotation: worst %.2e (the y turned by up to %.2f)\n", worst, turned);
   EXPECT_GT(turned, 0.05);  // the poses turn the legs enough to see a frame left at home
 }
+
+TEST(StiffnessLimbs, SectionYTurnsWithTheLinkAfterAUJoint) {
+  // 6-UPS with oriented legs (U - P - S): the link after U carries the U's second axis a2 and the
+  // P axis e (orthogonal at home), so the section's y keeps its coordinates in {a2, e, a2 x e}
+  const auto g = test::stewart_geometry();
+  const auto m = test::oriented(test::stewart(g), true);
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> lin(-30, 30), ang(-10 * units::deg, 10 * units::deg);
+  const auto home = mech::solve_pose(m, {0, 0, 400, 0, 0, 0});
+  double worst = 0, turned = 0;
+  for (int n = 0; n < 10; ++n) {
+    const auto d = mech::solve_pose(m, {lin(rng), lin(rng), 400 + lin(rng), ang(rng), ang(rng), ang(rng)});
+    const auto limbs = mech::stiffness_limbs(m, d);
+    for (int i = 0; i < 6; ++i) {
+      const Vec3 y0 = m.limbs[static_cast<std::size_t>(i)].segments[0].y;
+      const Vec3 a2h = mech::joint_frame(m, home, i, 0).axis2, eh = mech::joint_frame(m, home, i, 1).axis;
+      const Vec3 a2 = mech::joint_frame(m, d, i, 0).axis2, e = mech::joint_frame(m, d, i, 1).axis;
+      ASSERT_LT(std::abs(a2h.dot(eh)), 1e-15);
+      const Vec3 want = y0.dot(a2h) * a2 + y0.dot(eh) * e + y0.dot(a2h.cross(eh)) * a2.cross(e);
+      const Vec3 got = limbs[static_cast<std::size_t>(i)].segments.at(0).local_frame().col(0);
+      worst = std::max(worst, (got - want).norm());
+      turned = std::max(turned, (got - y0).norm());
+      EXPECT_LT((got - want).norm(), 1e-14) << "leg " << i + 1;  // round-off of the walk and a projection
+    }
+  }
+  std::printf("section y against the U link's axes: worst %.2e (the y turned by up to %.2f)\n", worst, turned);
+  EXPECT_GT(turned, 0.05);
+}
