@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "mechanism/machines.hpp"
 #include "pkm/fe/check.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
@@ -144,4 +146,19 @@ TEST(FeSections, SolidRectangleAndBoxCantileversAgreeWithTheAnalytic) {
     std::printf("[fe sections] solid %s: %zu nodes, worst relative difference to the analytic %.2e\n",
                 k ? "box" : "rectangle", c.fe.nodes, worst);
   }
+}
+
+// A machine whose oriented legs turn with the links after their U joints (the 6-UPS with a
+// rectangle, a box and a general section in turn, and actuator springs): the beam deck faces its
+// beams as the analytic model does, away from home.
+TEST(FeSections, OrientedStewartBeamModelMatchesAnalyticAwayFromHome) {
+  const auto m = test::oriented(test::stewart(test::stewart_geometry()), true);
+  const auto d = mechanism::solve_pose(m, {25, -15, 420, 0.12, -0.08, 0.15});
+  const Vec6 W = (Vec6() << 10, 20, -30, 1000, -500, 2000).finished();
+  const auto c = fe::compare(mechanism::stiffness_limbs(m, d), mechanism::reference_point(m, d), W, {},
+                             work_dir("stewart"));
+  std::printf("[fe sections] oriented 6-UPS: compliance %.2e, deformation %.2e\n", c.max_C_rel, c.max_D_rel);
+  // ccx's 7 printed digits: measured 2.5e-7 (compliance), 1.2e-7 (deformation)
+  EXPECT_LT(c.max_C_rel, 1e-6);
+  EXPECT_LT(c.max_D_rel, 1e-6);
 }
