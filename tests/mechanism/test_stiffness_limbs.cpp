@@ -236,3 +236,65 @@ TEST(StiffnessLimbs, EndJointsOfSpringOnlyLegsAndSlidesOfCylindricalJoints) {
     EXPECT_NEAR(std::abs(c.slides[0].normalized().dot(axis)), 1.0, 1e-12);
   }
 }
+
+TEST(StiffnessLimbs, SectionYTurnsWithTheLinkAfterFrom) {
+  // 3-RPS with oriented legs: each leg's y turns with the link after its R joint (a rotation by
+  // the joint's value about its fixed axis); a segment written from the platform's S centre to
+  // the R joint turns with the platform instead.
+  auto m = test::oriented(test::rps3());
+  auto& sg = m.limbs[2].segments[0];  // leg 3 written from the platform to the R joint
+  const Vec3 pp = m.limbs[2].joints[2].at - Vec3(0, 0, 300);
+  sg.from.joint = -1;
+  sg.from.platform_point = pp;
+  sg.to.joint = 0;
+  sg.y = -sg.y;  // facing the same way about the reversed segment: x and y reversed, z kept
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> z(270, 370), ang(-15 * units::deg, 15 * units::deg);
+  double worst = 0, turned = 0;
+  for (int n = 0; n < 10; ++n) {
+    const auto d = mech::solve_pose(m, {z(rng), ang(rng), ang(rng)});
+    const auto limbs = mech::stiffness_limbs(m, d);
+    for (int i = 0; i < 3; ++i) {
+      const auto& L = m.limbs[static_cast<std::size_t>(i)];
+      const auto& seg = limbs[static_cast<std::size_t>(i)].segments.at(0);
+      const Mat3 R = i < 2 ? Mat3(Eigen::AngleAxisd(d.q[static_cast<std::size_t>(i)][0], L.joints[0].axis)) : d.R;
+      const Vec3 x = (seg.p1 - seg.p0).normalized();
+      const Vec3 y = R * L.segments[0].y;
+      const Vec3 want = (y - y.dot(x) * x).normalized();
+      const Mat3 F = seg.local_frame();
+      worst = std::max(worst, (F.col(0) - want).norm());
+      turned = std::max(turned, (F.col(0) - L.segments[0].y).norm());
+      EXPECT_LT((F.col(0) - want).norm(), 1e-14) << "leg " << i + 1;  // round-off of a rotation and a projection
+    }
+  }
+  std::printf("section y against its link's rotation: worst %.2e (the y turned by up to %.2f)\n", worst, turned);
+  EXPECT_GT(turned, 0.05);  // the poses turn the legs enough to see a frame left at home
+}
+
+TEST(StiffnessLimbs, SectionYTurnsWithTheLinkAfterAUJoint) {
+  // 6-UPS with oriented legs (U - P - S): the link after U carries the U's second axis a2 and the
+  // P axis e (orthogonal at home), so the section's y keeps its coordinates in {a2, e, a2 x e}
+  const auto g = test::stewart_geometry();
+  const auto m = test::oriented(test::stewart(g), true);
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> lin(-30, 30), ang(-10 * units::deg, 10 * units::deg);
+  const auto home = mech::solve_pose(m, {0, 0, 400, 0, 0, 0});
+  double worst = 0, turned = 0;
+  for (int n = 0; n < 10; ++n) {
+    const auto d = mech::solve_pose(m, {lin(rng), lin(rng), 400 + lin(rng), ang(rng), ang(rng), ang(rng)});
+    const auto limbs = mech::stiffness_limbs(m, d);
+    for (int i = 0; i < 6; ++i) {
+      const Vec3 y0 = m.limbs[static_cast<std::size_t>(i)].segments[0].y;
+      const Vec3 a2h = mech::joint_frame(m, home, i, 0).axis2, eh = mech::joint_frame(m, home, i, 1).axis;
+      const Vec3 a2 = mech::joint_frame(m, d, i, 0).axis2, e = mech::joint_frame(m, d, i, 1).axis;
+      ASSERT_LT(std::abs(a2h.dot(eh)), 1e-15);
+      const Vec3 want = y0.dot(a2h) * a2 + y0.dot(eh) * e + y0.dot(a2h.cross(eh)) * a2.cross(e);
+      const Vec3 got = limbs[static_cast<std::size_t>(i)].segments.at(0).local_frame().col(0);
+      worst = std::max(worst, (got - want).norm());
+      turned = std::max(turned, (got - y0).norm());
+      EXPECT_LT((got - want).norm(), 1e-14) << "leg " << i + 1;  // round-off of the walk and a projection
+    }
+  }
+  std::printf("section y against the U link's axes: worst %.2e (the y turned by up to %.2f)\n", worst, turned);
+  EXPECT_GT(turned, 0.05);
+}
