@@ -17,7 +17,10 @@
 # Task coordinates x, y (mm) and the platform rotation c about z (deg); z, a, b are parasitic
 # and stay zero (the out-of-plane motions are what the links' bending resists). The links are
 # 60 x 20 mm steel bars standing on edge (60 mm along z: stiff out of the plane, as planar
-# links are built); the crank and coupler are 60 mm wide and 20 mm thick.
+# links are built): the section `{b: 60, h: 20, y: [0, 0, 1]}`, its width b along z.
+# Joint limits (this file's choice): the drives turn +-90 deg from home, the elbows +-150 deg,
+# the platform joints +-120 deg (wide: they stand for a real table's hard stops and cables; the
+# task ranges below stay far inside them).
 format: pkm-machine/1
 name: 3-RRR planar table
 description: >-
@@ -53,25 +56,25 @@ home: {x: 0, y: 0, z: 0, a: 0, b: 0, c: 0}
 limbs:
   - name: limb1
     joints:
-      - {name: A1, type: R, at: ["rb*c1", "rb*s1", 0], axis: [0, 0, 1], actuated: true}
-      - {name: B1, type: R, at: ["m*c1 - e*s1", "m*s1 + e*c1", 0], axis: [0, 0, 1]}
-      - {name: C1, type: R, at: ["rp*c1", "rp*s1", 0], axis: [0, 0, 1]}
+      - {name: A1, type: R, at: ["rb*c1", "rb*s1", 0], axis: [0, 0, 1], actuated: true, limits: [-90, 90]}
+      - {name: B1, type: R, at: ["m*c1 - e*s1", "m*s1 + e*c1", 0], axis: [0, 0, 1], limits: [-150, 150]}
+      - {name: C1, type: R, at: ["rp*c1", "rp*s1", 0], axis: [0, 0, 1], limits: [-120, 120]}
     segments:
-      - {from: A1, to: B1, section: {d: 40}, material: {E: E, G: G}}
-      - {from: B1, to: C1, section: {d: 40}, material: {E: E, G: G}}
+      - {from: A1, to: B1, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}
+      - {from: B1, to: C1, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}
   - name: limb2
     joints:
-      - {name: A2, type: R, at: ["rb*c2", "rb*s2", 0], axis: [0, 0, 1], actuated: true}
-      - {name: B2, type: R, at: ["m*c2 - e*s2", "m*s2 + e*c2", 0], axis: [0, 0, 1]}
-      - {name: C2, type: R, at: ["rp*c2", "rp*s2", 0], axis: [0, 0, 1]}
+      - {name: A2, type: R, at: ["rb*c2", "rb*s2", 0], axis: [0, 0, 1], actuated: true, limits: [-90, 90]}
+      - {name: B2, type: R, at: ["m*c2 - e*s2", "m*s2 + e*c2", 0], axis: [0, 0, 1], limits: [-150, 150]}
+      - {name: C2, type: R, at: ["rp*c2", "rp*s2", 0], axis: [0, 0, 1], limits: [-120, 120]}
     segments:
-      - {from: A2, to: B2, section: {d: 40}, material: {E: E, G: G}}
-      - {from: B2, to: C2, section: {d: 40}, material: {E: E, G: G}}
+      - {from: A2, to: B2, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}
+      - {from: B2, to: C2, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}
   - name: limb3
     joints:
-      - {name: A3, type: R, at: ["rb*c3", "rb*s3", 0], axis: [0, 0, 1], actuated: true}
-      - {name: B3, type: R, at: ["m*c3 - e*s3", "m*s3 + e*c3", 0], axis: [0, 0, 1]}
-      - {name: C3, type: R, at: ["rp*c3", "rp*s3", 0], axis: [0, 0, 1]}
+      - {name: A3, type: R, at: ["rb*c3", "rb*s3", 0], axis: [0, 0, 1], actuated: true, limits: [-90, 90]}
+      - {name: B3, type: R, at: ["m*c3 - e*s3", "m*s3 + e*c3", 0], axis: [0, 0, 1], limits: [-150, 150]}
+      - {name: C3, type: R, at: ["rp*c3", "rp*s3", 0], axis: [0, 0, 1], limits: [-120, 120]}
     segments:
-      - {from: A3, to: B3, section: {d: 40}, material: {E: E, G: G}}
-      - {from: B3, to: C3, section: {d: 40}, material: {E: E, G: G}}
+      - {from: A3, to: B3, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}
+      - {from: B3, to: C3, section: {b: bar_h, h: bar_t, y: [0, 0, 1]}, material: {E: E, G: G}}

@@ -16,6 +16,8 @@
 # All 64 corners of the six ranges below close (checked with `pkm stiffness` at each); the
 # slider readings there span -814 to 819 mm (rails of about 1.7 m).
 # U joints: first axis vertical, second horizontal and normal to the strut at home.
+# Joint limits (this file's choice): rails of +-900 mm, U angles +-60 deg, S cones of 60 deg
+# about the vertical (the ball stems point up into the platform).
 #
 # Task: x, y, z (mm) and the three angles a, b, c (deg) of R = R_x(a) R_y(b) R_z(c).
 format: pkm-machine/1
@@ -55,31 +57,31 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: leg1
     joints:
-      - {name: P1, type: P, axis: [1, 0, 0], actuated: true, offset: "x1 + dx", stiffness: k_drive}
-      - {name: U1, type: U, at: ["x1 + dx", -375, 0], axes: [[0, 0, 1], ["375 + y1", "dx", 0]]}
-      - {name: S1, type: S, at: [x1, y1, z0]}
+      - {name: P1, type: P, axis: [1, 0, 0], actuated: true, offset: "x1 + dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U1, type: U, at: ["x1 + dx", -375, 0], axes: [[0, 0, 1], ["375 + y1", "dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S1, type: S, at: [x1, y1, z0], limits: {axis: [0, 0, 1], cone: 60}}
   - name: leg2
     joints:
-      - {name: P2, type: P, axis: [1, 0, 0], actuated: true, offset: "x2 - dx", stiffness: k_drive}
-      - {name: U2, type: U, at: ["x2 - dx", -225, 0], axes: [[0, 0, 1], ["225 + y2", "-dx", 0]]}
-      - {name: S2, type: S, at: [x2, y2, z0]}
+      - {name: P2, type: P, axis: [1, 0, 0], actuated: true, offset: "x2 - dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U2, type: U, at: ["x2 - dx", -225, 0], axes: [[0, 0, 1], ["225 + y2", "-dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S2, type: S, at: [x2, y2, z0], limits: {axis: [0, 0, 1], cone: 60}}
   - name: leg3
     joints:
-      - {name: P3, type: P, axis: [1, 0, 0], actuated: true, offset: "x3 - dx", stiffness: k_drive}
-      - {name: U3, type: U, at: ["x3 - dx", -75, 0], axes: [[0, 0, 1], ["75 + y3", "-dx", 0]]}
-      - {name: S3, type: S, at: [x3, y3, z0]}
+      - {name: P3, type: P, axis: [1, 0, 0], actuated: true, offset: "x3 - dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U3, type: U, at: ["x3 - dx", -75, 0], axes: [[0, 0, 1], ["75 + y3", "-dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S3, type: S, at: [x3, y3, z0], limits: {axis: [0, 0, 1], cone: 60}}
   - name: leg4
     joints:
-      - {name: P4, type: P, axis: [1, 0, 0], actuated: true, offset: "x4 + dx", stiffness: k_drive}
-      - {name: U4, type: U, at: ["x4 + dx", 75, 0], axes: [[0, 0, 1], ["y4 - 75", "dx", 0]]}
-      - {name: S4, type: S, at: [x4, y4, z0]}
+      - {name: P4, type: P, axis: [1, 0, 0], actuated: true, offset: "x4 + dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U4, type: U, at: ["x4 + dx", 75, 0], axes: [[0, 0, 1], ["y4 - 75", "dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S4, type: S, at: [x4, y4, z0], limits: {axis: [0, 0, 1], cone: 60}}
   - name: leg5
     joints:
-      - {name: P5, type: P, axis: [1, 0, 0], actuated: true, offset: "x5 + dx", stiffness: k_drive}
-      - {name: U5, type: U, at: ["x5 + dx", 225, 0], axes: [[0, 0, 1], ["y5 - 225", "dx", 0]]}
-      - {name: S5, type: S, at: [x5, y5, z0]}
+      - {name: P5, type: P, axis: [1, 0, 0], actuated: true, offset: "x5 + dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U5, type: U, at: ["x5 + dx", 225, 0], axes: [[0, 0, 1], ["y5 - 225", "dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S5, type: S, at: [x5, y5, z0], limits: {axis: [0, 0, 1], cone: 60}}
   - name: leg6
     joints:
-      - {name: P6, type: P, axis: [1, 0, 0], actuated: true, offset: "x6 - dx", stiffness: k_drive}
-      - {name: U6, type: U, at: ["x6 - dx", 375, 0], axes: [[0, 0, 1], ["y6 - 375", "-dx", 0]]}
-      - {name: S6, type: S, at: [x6, y6, z0]}
+      - {name: P6, type: P, axis: [1, 0, 0], actuated: true, offset: "x6 - dx", stiffness: k_drive, limits: [-900, 900]}
+      - {name: U6, type: U, at: ["x6 - dx", 375, 0], axes: [[0, 0, 1], ["y6 - 375", "-dx", 0]], limits: [[-60, 60], [-60, 60]]}
+      - {name: S6, type: S, at: [x6, y6, z0], limits: {axis: [0, 0, 1], cone: 60}}

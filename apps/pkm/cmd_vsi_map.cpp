@@ -1,5 +1,6 @@
 // pkm vsi-map: maps of the virtual-work stiffness index over two task coordinates of any
 // machine, the others fixed (the 2-UPR-PRU's --beta/--gamma/--z heights keep working).
+#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -25,10 +26,13 @@ struct Options {
   bool force = false;
 };
 
-/// "name=FROM:TO:N" -> (task index, values in internal units).
+/// Grid points along a coordinate given without FROM:TO: over the file's range.
+inline constexpr int kDefaultGridPoints = 41;
+
+/// "name=FROM:TO:N", "name=N" or "name" (the file's range, N or 41 points) -> (task index,
+/// values in internal units).
 std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) throw InvalidInput(fmt::format("--grid: expected NAME=FROM:TO:N, got '{}'", text));
   const std::string name = text.substr(0, eq);
   const int i = m.task_index(name);
   if (i < 0) {
@@ -38,7 +42,21 @@ std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, cons
                                    fmt::join(n, ", ")));
   }
   const auto k = static_cast<std::size_t>(i);
-  auto v = parse_range("--grid " + name, text.substr(eq + 1));
+  const std::string spec = eq == std::string::npos ? "" : text.substr(eq + 1);
+  std::vector<double> v;
+  if (spec.find(':') == std::string::npos) {  // over the file's range
+    const auto& t = m.task[k];
+    if (!t.has_range)
+      throw InvalidInput(fmt::format("--grid {}: the machine file gives no range for {}; write --grid {}=FROM:TO:N", name,
+                                     name, name));
+    const double n = spec.empty() ? kDefaultGridPoints : parse_list("--grid " + name + " (points)", spec, 1).front();
+    if (!(n >= 2 && n <= 1e6 && n == std::floor(n)))
+      throw InvalidInput(fmt::format("--grid {}={}: the number of points must be a whole number from 2 to 1000000", name, spec));
+    const double s = task_scale(m, k);
+    for (int j = 0; j < static_cast<int>(n); ++j) v.push_back((t.min + (t.max - t.min) * j / (n - 1)) / s);
+  } else {
+    v = parse_range("--grid " + name, spec);
+  }
   if (v.size() < 2) throw InvalidInput(fmt::format("--grid {}: a map needs N >= 2", name));
   for (double& x : v) x *= task_scale(m, k);
   for (double x : {v.front(), v.back()}) check_range(m, k, x, strict, "--grid");
@@ -134,7 +152,9 @@ const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand("vsi-map", "VSI maps of a machine over two task coordinates, the others fixed");
   add_machine_flags(sub, opt->machine, "2upr-pru", false);
-  sub->add_option("--grid", opt->grid, "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates");
+  sub->add_option("--grid", opt->grid,
+                  "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates; NAME=N or NAME alone: over the "
+                  "file's range of NAME, N (default 41) points");
   sub->add_option("--pose", opt->machine.pose, "the other task coordinates: name=value,... (mm and deg)");
   sub->add_flag("--strict-ranges", opt->machine.strict_ranges,
                 "a --pose value or grid end outside the machine file's ranges is an error (exit 3), not a warning");

@@ -26,16 +26,6 @@ std::size_t first_value(const mechanism::Limb& L, std::size_t j) {
 
 std::size_t slide_value(const Joint& J) { return detail::slide_value_index(J.type); }
 
-// The machine's size, mm: the largest distance of a joint point at home from o at home.
-double machine_size(const Machine& m) {
-  const Vec3 o = m.home.head<3>() + mechanism::platform_rotation(m, m.home.tail<3>()) * m.point;
-  double L = 0;
-  for (const auto& limb : m.limbs)
-    for (const auto& J : limb.joints)
-      if (J.has_point()) L = std::max(L, (J.at - o).norm());
-  return std::max(L, 1.0);
-}
-
 // The task vectors sampled over the ranges: home, each ranged coordinate at its two ends (the
 // others at home), and the corners of all ranged coordinates (at most 2^6); none without ranges.
 std::vector<std::vector<double>> range_samples(const Machine& m) {
@@ -99,7 +89,7 @@ std::vector<SlideTravel> slide_travels(const Machine& m) {
       }
     }
   }
-  const double size = machine_size(m);
+  const double size = mechanism::machine_size(m);
   for (auto& t : out) {
     if (t.source.empty()) t.min = -0.25 * size, t.max = 0.25 * size, t.source = "size";
     // a joint that does not move over the ranges: a short rail, so that it still shows
@@ -118,7 +108,7 @@ Scene machine_scene(const Machine& m, const PoseData& d, const std::string& titl
   s.up = g > 0 && std::isfinite(g) ? Vec3(-m.gravity / g) : Vec3::UnitZ();
   const Vec3 o = mechanism::reference_point(m, d);
   const auto travels = slide_travels(m);
-  const double size = machine_size(m);
+  const double size = mechanism::machine_size(m);
   std::vector<Vec3> base, platform;
   std::vector<std::pair<JointType, mechanism::JointFrame>> axes;  // R, U, C axes, drawn short
   static constexpr std::array<int, 8> kLimbColours{2, 3, 4, 5, 6, 7, 8, 1};

@@ -476,6 +476,13 @@ TEST(MachineFormat1, BadJointLimitsNamePlaceAndProblem) {
   };
   for (const auto& c : cases) {
     ASSERT_EQ(error_of(kGood), "") << c.what;
+    const std::string bad = replaced(kGood, c.from, c.to);
+    const std::string e = error_of(bad);
+    const std::string anchor_place = place_of(bad, c.anchor);
+    EXPECT_TRUE(line_with(e, anchor_place, c.phrase))
+        << c.what << ": expected a line with '" << anchor_place << "' and '" << c.phrase << "', got:\n" << e;
+  }
+}
 
 // Sections with two bending axes: the derived values in the beam's frame (beam x = the
 // section's y: Ix = the file's Iy, Iy = its Iz, Asx = shear_area_y, Asy = shear_area_z), the

@@ -48,12 +48,20 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
+/// The machine with every joint's `limits` removed (the rails then come from the ranges or
+/// the machine's size).
+mechanism::Machine without_limits(mechanism::Machine m) {
+  for (auto& L : m.limbs)
+    for (auto& J : L.joints) J.limits = {};
+  return m;
+}
+
 // 3-PRS: each leg's P rail is along the guide's axis (0, 0, 1), passes through the R joint it
 // carries, and covers the slider heights of the task ranges: at z = 700 and 880 mm (no tilt) and
 // at the tilted corners the R joint lies on the rail. Round-off: a few eps times the machine's
 // size (1000 mm) — the rail ends are the slider plus a multiple of the unit axis.
 TEST(MachineScene, PrsRailsAlongTheAxisWithTheSliderAtTheR) {
-  const auto m = gallery("3-prs");
+  const auto m = without_limits(gallery("3-prs"));  // the file's limits would set the rails
   mechanism::PoseData d;
   mechanism::reset_to_home(m, d);
   const Scene s = machine_scene(m, d, "3-PRS");
@@ -123,7 +131,7 @@ TEST(MachineScene, SliderIsThePointTheJointCarries) {
 
 // Without ranges the rails take +-25 % of the machine's size about home.
 TEST(MachineScene, RailsWithoutRangesTakeAFractionOfTheSize) {
-  auto m = gallery("3-prs");
+  auto m = without_limits(gallery("3-prs"));
   for (auto& c : m.task) c.has_range = false;
   const auto t = slide_travels(m);
   ASSERT_EQ(t.size(), 3u);
