@@ -26,4 +26,19 @@ expect_exit 2 'given twice' "$PKM" vsi-map --z 300,300 --beta -10:10:3 --gamma -
 expect_exit 2 'not a finite' "$PKM" vsi-map --z nan --beta -10:10:3 --gamma -10:10:3 --wrench $W --out "$TMP/b6"
 expect_exit 2 'inside (-90, 90)' "$PKM" vsi-map --z 300 --beta -100:10:3 --gamma -10:10:3 --wrench $W --out "$TMP/b7"
 expect_absent "$TMP/b7"
+
+# a grid coordinate without FROM:TO maps over the file's range (41 points, or N)
+demo="$SRC/tests/data/3rps-demo.yaml"
+expect_exit 0 'vsi.csv' "$PKM" vsi-map --machine "$demo" --grid a --grid b=5 --pose z=320 --wrench $W --out "$TMP/r1" --no-figures
+python3 - "$TMP/r1/vsi.csv" <<'PY' || { echo "FAIL: --grid a --grid b=5 is not 41 x 5 poses over the ranges"; fails=$((fails+1)); }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+a = sorted({float(r["a_deg"]) for r in rows}); b = sorted({float(r["b_deg"]) for r in rows})
+assert len(rows) == 41 * 5 and len(a) == 41 and len(b) == 5, (len(rows), len(a), len(b))
+assert a[0] == -20 and a[-1] == 20 and b[0] == -20 and b[-1] == 20 and abs(a[1] - a[0] - 1) < 1e-12, (a[:2], b)
+PY
+sed 's/^  ranges: .*$//' "$demo" > "$TMP/noranges.yaml"
+expect_exit 2 'gives no range for a; write --grid a=FROM:TO:N' "$PKM" vsi-map --machine "$TMP/noranges.yaml" --grid a --grid b=-5:5:3 --pose z=320 --wrench $W --out "$TMP/r2"
+expect_absent "$TMP/r2"
+expect_exit 2 'must be a whole number from 2 to 1000000' "$PKM" vsi-map --machine "$demo" --grid a=2.5 --grid b=3 --pose z=320 --wrench $W --out "$TMP/r3"
 finish
