@@ -55,6 +55,30 @@ expect 0 fe-check --machine "$SRC/tests/data/planar_3rrr.yaml" --pose x=10,y=-5,
 expect 0 fe-check --machine "$SRC/tests/data/hexaglide_6pus.yaml" --pose x=10,y=-20,z=360,a=2,b=-1,c=3 \
   --wrench 10,20,30,1000,2000,3000 --tolerance 1e-5 --out "$T/pus"
 
+# every gallery machine agrees with its beam model to 1e-5 through the command, at home and at a
+# pose 40 % of the way from home to the ends of its ranges (alternating ends)
+for f in "$SRC"/machines/*.yaml; do
+  "$PKM" machine check "$f" --no-figure > "$T/check.txt" 2>/dev/null || fail "machine check $f"
+  for frac in 0 0.4; do
+    pose=$(python3 - "$T/check.txt" "$frac" <<'PY'
+import re, sys
+text, f = open(sys.argv[1]).read(), float(sys.argv[2])
+home = dict(re.findall(r"(\w+) = (-?[\d.e+-]+) (?:mm|deg)", re.search(r"^home: (.*)$", text, re.M).group(1)))
+task = re.findall(r"(\w+) \[(-?[\d.e+-]+), (-?[\d.e+-]+)\] (?:mm|deg)", re.search(r"^task coordinates: (.*)$", text, re.M).group(1))
+out = []
+for i, (name, lo, hi) in enumerate(task):
+    h = float(home.get(name, 0))
+    end = float(lo) if i % 2 else float(hi)
+    out.append(f"{name}={h + f * (end - h):.6g}")
+print(",".join(out))
+PY
+)
+    expect 0 fe-check --machine "$f" --pose "$pose" --wrench 10,20,-30,1000,-500,2000 --tolerance 1e-5 --out "$T/gallery_fe"
+    grep -q "^verdict: agree" "$T/out" || fail "fe-check $f at $pose: no 'verdict: agree'"
+    rm -rf "$T/gallery_fe"
+  done
+done
+
 # invalid input: exit 2, nothing written
 expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1 --out "$T/bad1"
 [ ! -e "$T/bad1" ] || fail "output written on invalid wrench"
