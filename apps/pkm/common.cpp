@@ -49,7 +49,17 @@ Vec6 parse_wrench(const std::string& flag, const std::string& text) {
   const auto v = parse_list(flag, text, 6);
   Vec6 w;
   for (int i = 0; i < 6; ++i) w(i) = v[static_cast<std::size_t>(i)];
-  if (w.squaredNorm() == 0) throw InvalidInput(fmt::format("{}: the wrench is zero; give Fx,Fy,Fz (N),Mx,My,Mz (N*mm)", flag));
+  if (w.cwiseAbs().maxCoeff() == 0)
+    throw InvalidInput(fmt::format("{}: the wrench is zero; give Fx,Fy,Fz (N),Mx,My,Mz (N*mm)", flag));
+  // the deformation (C W) and the VSI (1 / W^T C W) must be representable: a wrench of 1e-300 or
+  // 1e308 would make them vanish or overflow in floating point (docs/machine-format.md, "Limits
+  // on inputs")
+  static const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  for (int i = 0; i < 6; ++i)
+    if (w(i) != 0 && !(std::abs(w(i)) >= kMinWrench && std::abs(w(i)) <= kMaxWrench))
+      throw InvalidInput(fmt::format("{}: {} = {:g} {} is outside the magnitudes pkm computes with, {:g} to {:g} (a "
+                                     "deformation or VSI from it would vanish or overflow); rescale the wrench",
+                                     flag, names[i], w(i), i < 3 ? "N" : "N*mm", kMinWrench, kMaxWrench));
   return w;
 }
 

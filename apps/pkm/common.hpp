@@ -11,7 +11,12 @@ namespace pkm::cli {
 /// Comma-separated numbers, exactly `n` of them (n = 0: any count >= 1), all finite.
 std::vector<double> parse_list(const std::string& flag, const std::string& text, std::size_t n = 0);
 
-/// "Fx,Fy,Fz,Mx,My,Mz" (N and N*mm) -> wrench.
+/// Magnitudes a non-zero wrench component may have (N, N*mm): the deformation C W and the VSI
+/// 1 / (W^T C W) stay representable for compliances of 1e-20 to 1e20.
+inline constexpr double kMinWrench = 1e-100, kMaxWrench = 1e100;
+
+/// "Fx,Fy,Fz,Mx,My,Mz" (N and N*mm) -> wrench: not all zero, each non-zero component within
+/// [kMinWrench, kMaxWrench] in magnitude.
 Vec6 parse_wrench(const std::string& flag, const std::string& text);
 
 /// "FROM:TO:N" -> N equally spaced values from FROM to TO inclusive (N >= 1; N = 1 needs

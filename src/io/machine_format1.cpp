@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -253,6 +254,26 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
       throw InvalidInput(fmt::format("{}: {} limbs; pkm reads at most {} (docs/machine-format.md, \"Limits on inputs\")",
                                      r.place(ls).str(), ls.size(), max_limbs));
     detail::read_limbs(r, ls, m, names);
+  }
+  // positions beyond what a machine (and the floating-point products of the model) can have:
+  // a joint at 1e300 mm would otherwise fail later as a "mobility check" or a NaN
+  {
+    const auto far = [](const Vec3& x) { return !(x.cwiseAbs().maxCoeff() <= max_coordinate_mm); };
+    double size = 1;
+    const Vec3 p_home = m.home.head<3>();
+    for (const auto& L : m.limbs)
+      for (const auto& J : L.joints) {
+        if (J.has_point() && far(J.at))
+          r.problem(J.place, fmt::format("joint {}: its point is beyond {:g} mm from the base origin; a machine file "
+                                         "gives positions in mm", J.name, max_coordinate_mm));
+        else if (J.has_point())
+          size = std::max(size, (J.at - p_home).norm());
+      }
+    if (far(p_home)) r.problem(root["home"], fmt::format("the home position is beyond {:g} mm", max_coordinate_mm));
+    if (!(m.point.stableNorm() <= max_point_distance * size))
+      r.problem(root["point"], fmt::format("the reference point o lies {:.3g} mm from the platform origin, more than "
+                                           "{:g} times the machine's size ({:.4g} mm)",
+                                           m.point.stableNorm(), max_point_distance, size));
   }
   for (const auto& L : m.limbs) {
     int n = 0;

@@ -70,12 +70,15 @@ std::optional<JointType> joint_type(const std::string& s) {
 std::optional<Vec3> axis(Format1Reader& r, const YAML::Node& node, const std::string& where) {
   const auto a = r.vec3(node, where);
   if (!a) return std::nullopt;
-  const double n = a->norm();
-  if (!(n > 0) || !std::isfinite(n)) {
+  // scaled by its largest component first, so that [0, 1e300, 0] and [0, 1e-200, 0] are the
+  // y axis (their norm would overflow or underflow)
+  const double big = a->cwiseAbs().maxCoeff();
+  if (!(big > 0)) {
     r.problem(node, fmt::format("'{}' must not be the zero vector", where));
     return std::nullopt;
   }
-  return *a / n;
+  const Vec3 b = *a / big;
+  return b / b.norm();
 }
 
 /// `[min, max]` (file units; min <= max) -> internal units.

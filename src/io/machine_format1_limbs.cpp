@@ -252,13 +252,15 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
       s.section = sec->section;
       if (sec->oriented && axis) {
         const Vec3 x = *axis;
-        const Vec3 yn = *sec->y - sec->y->dot(x) * x;
+        const double y_big = sec->y->cwiseAbs().maxCoeff();  // scaled first: no over- or underflow
+        const Vec3 y = y_big > 0 ? Vec3(*sec->y / y_big) : *sec->y;
+        const Vec3 yn = y - y.dot(x) * x;
         // across the segment by more than 1e-6 rad (a y within that of the segment has no
         // meaningful normal part)
-        if (!(sec->y->norm() > 0)) {
+        if (!(y_big > 0)) {
           r.problem(sec->y_node, fmt::format("'{}.section.y' must not be the zero vector", where));
           good = false;
-        } else if (!(yn.norm() > 1e-6 * sec->y->norm())) {
+        } else if (!(yn.norm() > 1e-6 * y.norm())) {
           r.problem(sec->y_node, fmt::format("'{}.section.y' [{}, {}, {}] is along the segment (direction [{:.6g}, "
                                              "{:.6g}, {:.6g}] at home); give a direction across it",
                                              where, (*sec->y)(0), (*sec->y)(1), (*sec->y)(2), x(0), x(1), x(2)));

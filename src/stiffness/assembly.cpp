@@ -52,8 +52,8 @@ Conditioning conditioning(const Mat6& K_O, const Vec3& o) {
 
 PoseStatus conditioning_status(double span, const Vec6& D_o, double size) {
   if (!(span <= ill_conditioned_span)) return PoseStatus::ill_conditioned;
-  if (!(D_o.tail<3>().norm() <= small_rotation)) return PoseStatus::ill_conditioned;
-  if (!(D_o.head<3>().norm() <= small_displacement * size)) return PoseStatus::ill_conditioned;
+  if (!(D_o.tail<3>().stableNorm() <= small_rotation)) return PoseStatus::ill_conditioned;
+  if (!(D_o.head<3>().stableNorm() <= small_displacement * size)) return PoseStatus::ill_conditioned;
   return PoseStatus::ok;
 }
 
@@ -91,7 +91,7 @@ std::string ill_conditioned_reason(const Conditioning& c, const Vec6& D_o, doubl
     why.push_back(fmt::format("the stiffness eigenvalues span {:.1f} decades, beyond the {:.0f} of the "
                               "ill-conditioned threshold (soft direction: {})",
                               std::log10(c.span), std::log10(ill_conditioned_span), soft_direction_text(c)));
-  const double rot = D_o.tail<3>().norm(), disp = D_o.head<3>().norm();
+  const double rot = D_o.tail<3>().stableNorm(), disp = D_o.head<3>().stableNorm();
   if (!(rot <= small_rotation))
     why.push_back(fmt::format("the deformation under the given wrench rotates the platform by {:.3g} rad, beyond "
                               "the small-displacement range ({:g} rad)",
@@ -162,6 +162,17 @@ Result evaluate(const std::vector<Limb>& limbs, const Vec3& o, const Vec6& W_o) 
     // f_i = K_i J_wi^T D_O  (eqs. 19, 22)
     r.limb_wrench_magnitudes.push_back(C.ldlt().solve(W.transpose() * D_O));
   }
+  // nothing non-finite leaves here: a result that overflows is the input's problem (a wrench,
+  // a reference point or moduli at the edge of floating point), named
+  bool finite = r.C_o.allFinite() && r.K_o.allFinite() && r.D_o.allFinite() && std::isfinite(r.vsi) &&
+                std::isfinite(r.work);
+  for (const auto& f : r.limb_wrench_magnitudes) finite = finite && f.allFinite();
+  if (!finite)
+    throw InvalidInput(fmt::format(
+        "the results overflow in floating point for this input (wrench [{:g}, {:g}, {:g}] N, [{:g}, {:g}, {:g}] N*mm "
+        "at o = [{:g}, {:g}, {:g}] mm; largest stiffness entry {:.3g}): rescale the wrench, or check the "
+        "machine's sizes and moduli",
+        W_o(0), W_o(1), W_o(2), W_o(3), W_o(4), W_o(5), o(0), o(1), o(2), r.K_O.cwiseAbs().maxCoeff()));
   return r;
 }
 

@@ -68,5 +68,27 @@ expect_exit 2 "101-limbs.yaml:6:3: 101 limbs; pkm reads at most 100" "$PKM" mach
 expect_exit 2 "10001 parameters; pkm reads at most 10000" "$PKM" machine check "$H/10001-params.yaml" --no-figure
 short_stderr 1000 "10001 parameters"
 expect_exit 2 "cannot evaluate" "$PKM" machine check "$H/long-expr.yaml" --no-figure
+
+# 3. nothing non-finite with exit 0: wrenches outside the representable range are refused
+for w in 1e308,0,0,0,0,0 1e-160,0,0,0,0,0 1e-300,0,0,0,0,0 1e200,1,1,1,1,1; do
+  expect_exit 2 "is outside the magnitudes pkm computes with" "$PKM" stiffness --machine "$demo" --pose z=320,a=5,b=-4 --wrench $w --json
+  expect_exit 2 "is outside the magnitudes pkm computes with" "$PKM" vsi-map --machine "$demo" --grid a=-5:5:3 --grid b=-5:5:3 \
+    --pose z=320 --wrench $w --out "$H/m_$w" --no-figures
+  expect_absent "$H/m_$w"
+done
+# moduli at the edge of floating point: finite numbers, flagged ill-conditioned, never inf or NaN
+sed 's/E: 210000, G: 80000/E: 1e-300, G: 4e-301/' "$demo" > "$H/tiny-E.yaml"
+expect_exit 0 "ill-conditioned" "$PKM" stiffness --machine "$H/tiny-E.yaml" --pose z=320,a=5,b=-4 --wrench 1,1,1,1000,1000,1000 --json
+grep -qiE "inf|nan|null" "$TMP/stdout" && { echo "FAIL: non-finite numbers printed with exit 0"; fails=$((fails + 1)); }
+# right exit code, right message: huge and tiny axes are axes, far points are named as such
+sed 's/axis: \[0, 1, 0\]}/axis: [0, 1e300, 0]}/' "$demo" > "$H/axis-big.yaml"
+sed 's/axis: \[0, 1, 0\]}/axis: [0, 1e-200, 0]}/' "$demo" > "$H/axis-tiny.yaml"
+for f in axis-big.yaml axis-tiny.yaml; do
+  expect_exit 0 "actuators at home: P1 (leg1) = 316.2278 mm" "$PKM" machine check "$H/$f" --no-figure
+done
+sed 's/^home: {x: 0/point: [1e200, 0, 0]\nhome: {x: 0/' "$demo" > "$H/far-point.yaml"
+expect_exit 2 "far-point.yaml:8:8: the reference point o lies 1e+200 mm from the platform origin, more than 1e+06 times" \
+  "$PKM" machine check "$H/far-point.yaml" --no-figure
+expect_exit 2 "its point is beyond 1e+12 mm from the base origin" "$PKM" machine check "$demo" --set h=1e300 --no-figure
 short_stderr 1000 "an error in a 200 kB expression"
 finish

@@ -20,6 +20,10 @@ inline constexpr const char* kFormat1 = "pkm-machine/1";
 /// `max_parameters` parameters, at most mechanism::max_limb_freedoms joint freedoms a limb.
 inline constexpr std::size_t max_limbs = 100;
 inline constexpr std::size_t max_parameters = 10000;
+/// Positions (joint points, home) at most 1e12 mm (1000 km) from the base origin in each
+/// coordinate; the reference point o at most 1e6 machine sizes from the platform origin.
+inline constexpr double max_coordinate_mm = 1e12;
+inline constexpr double max_point_distance = 1e6;
 
 /// Loads a format-1 file. `overrides` (--set): replaces parameter values before evaluation, so
 /// derived parameters and every expression follow; each name must be a parameter of the file.
