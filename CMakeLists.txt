@@ -89,6 +89,22 @@ target_link_libraries(pkm PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX
                       PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::PLPLOT
                       $<BUILD_INTERFACE:pkm_warnings>)
 target_compile_definitions(pkm PRIVATE PKM_CCX_DEFAULT="ccx" PKM_GMSH_DEFAULT="gmsh")
+# A sanitized library (PKM_SANITIZE, or -fsanitize=... given in CMAKE_CXX_FLAGS by an outside
+# build) is only usable from sanitized code: Eigen allocates differently under AddressSanitizer
+# (its own aligned malloc), so an unsanitized consumer frees what the library allocated with the
+# wrong function (tests/install under scripts/sanitize.sh). The installed target carries the
+# flags to find_package(pkm) consumers; the build tree's targets have them already.
+set(PKM_EXPORTED_SANITIZE_FLAGS "")
+if(PKM_SANITIZE)
+  set(PKM_EXPORTED_SANITIZE_FLAGS ${PKM_SANITIZE_FLAGS})
+else()
+  string(REGEX MATCHALL "-fsanitize=[^ ]+" PKM_EXPORTED_SANITIZE_FLAGS "${CMAKE_CXX_FLAGS}")
+endif()
+if(PKM_EXPORTED_SANITIZE_FLAGS)
+  string(REPLACE "," "$<COMMA>" pkm_san "${PKM_EXPORTED_SANITIZE_FLAGS}")
+  target_compile_options(pkm INTERFACE "$<INSTALL_INTERFACE:${pkm_san}>")
+  target_link_options(pkm INTERFACE "$<INSTALL_INTERFACE:${pkm_san}>")
+endif()
 if(PKM_NATIVE)
   # AVX-512 is left out: 6-wide double work fits AVX2 lanes, and g++ 12 gives false
   # -Wmaybe-uninitialized warnings inside its AVX-512 headers when Eigen uses them.
