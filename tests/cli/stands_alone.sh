@@ -6,8 +6,9 @@ source "$(dirname "$0")/lib.bash"
 cd "$SRC" || exit 1
 
 files=$(git ls-files 2>/dev/null || find . -path ./build -prune -o -path './build-*' -prune -o -path ./out -prune -o -type f -print)
-pattern='(\.\./shared/|shared/spec|shared/notes|shared/reference|notes/seed0)'
-hits=$(printf '%s\n' $files | grep -vE '^(\./)?tests/cli/stands_alone\.sh$' | grep -vE '\.(png|svg|npy|h5)$' \
+s=shared n=notes  # spelled in pieces so that this file does not match itself
+pattern="(\\.\\./$s/|$s/spec|$s/$n|$s/reference|$n/seed0)"
+hits=$(printf '%s\n' $files | grep -vE '\.(png|svg|npy|h5)$' \
        | xargs grep -nE "$pattern" 2>/dev/null | head -20)
 if [ -n "$hits" ]; then
   echo "FAIL: files cite documents outside the repository:"; echo "$hits"; fails=$((fails + 1))
