@@ -12,6 +12,7 @@
 #include "pkm/fe/check.hpp"
 #include "pkm/machines/upr_pru/limbs.hpp"
 #include "pkm/machines/upr_pru/seed000.hpp"
+#include "support/work_dir.hpp"
 #include "support/near.hpp"
 #include "support/tolerances.hpp"
 #include "support/reference.hpp"
@@ -22,11 +23,7 @@ namespace tol = pkm::test::tol::fe;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe", name); }
 
 // A clamped cantilever as a one-limb "machine": no passive joint, so the limb carries every
 // wrench (W_O = I) and the platform is the beam tip.

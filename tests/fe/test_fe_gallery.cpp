@@ -9,17 +9,14 @@
 #include "pkm/fe/check.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/mechanism/pose.hpp"
+#include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_gallery_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe_gallery", name); }
 
 /// Home, then each task coordinate moved `f` of the way from home toward its range's end
 /// (alternating ends), so no coordinate sits at its home value.

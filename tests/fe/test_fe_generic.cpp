@@ -11,17 +11,14 @@
 #include "pkm/core/error.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/spatial/screw.hpp"
+#include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_generic_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe_generic", name); }
 
 const beam::Material steel{210000.0, 80000.0};
 

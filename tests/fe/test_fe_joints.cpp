@@ -18,6 +18,7 @@
 #include "pkm/machines/registry.hpp"
 #include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
+#include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
@@ -25,11 +26,7 @@ namespace mech = pkm::mechanism;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_joints_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe_joints", name); }
 
 bool have_ccx() {
   try {

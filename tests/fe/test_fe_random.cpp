@@ -12,6 +12,7 @@
 #include "pkm/core/error.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/mechanism/pose.hpp"
+#include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
@@ -19,11 +20,7 @@ namespace mech = pkm::mechanism;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_random_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe_random", name); }
 
 /// The beam model has the analytic model's section assumptions; ccx prints 7 significant
 /// digits. Measured worst: C_o 8.6e-7, D_o 3.7e-7 (relative, fe::relative_error).

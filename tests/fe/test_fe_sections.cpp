@@ -10,17 +10,14 @@
 #include "mechanism/machines.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/mechanism/pose.hpp"
+#include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace pkm;
 
 namespace {
 
-fs::path work_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pkm_test_fe_sections_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
-}
+fs::path work_dir(const std::string& name) { return test::work_dir("fe_sections", name); }
 
 // A clamped cantilever p0 -> p1 as a one-limb "machine" (W_O = I: the limb carries every
 // wrench), its section's y the normal part of y_given (the beam's x hint).
