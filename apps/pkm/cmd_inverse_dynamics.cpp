@@ -1,4 +1,6 @@
-// pkm inverse-dynamics: actuator efforts of the 3PTT-2R along a list of task states (seed 001).
+// pkm inverse-dynamics: actuator efforts of any format-1 machine with masses along a list of
+// task states (columns found by name), and the 3PTT-2R states format of seed 001 for machines
+// whose task is x, y, z and two head joints.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,111 +13,250 @@
 #include "machine_args.hpp"
 #include "pkm/core/interrupt.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/dynamics/machine.hpp"
 #include "pkm/io/output.hpp"
-#include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "states_csv.hpp"
+#include "table_csv.hpp"
 
 namespace pkm::cli {
 namespace {
 
-namespace ptt = machines::ptt3_2r;
+namespace mech = pkm::mechanism;
+namespace dyn = pkm::dynamics;
 
-constexpr const char* kOutHeader = "t,s1,s2,s3,F1,F2,F3,T_C,T_A";
-// States per chunk: read, solved in parallel, written, then the next. Memory is bounded by
-// the chunk, not the file: peak RSS 46.8 MB for 10^5 to 10^7 rows, 8.4 MB of it for 3 rows
-// (docs/bounded-resources.md).
+// States per chunk: read, solved in parallel, written, then the next. Memory is bounded by the
+// chunk, not the file (docs/bounded-resources.md).
 constexpr std::size_t kChunkRows = 65536;
+constexpr const char* kWrenchNames[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 
 struct Options {
   MachineArgs machine;
   std::string states, out;
 };
 
+/// Where each input of a state is in a row of the table, and its factor to internal units.
+struct Layout {
+  bool legacy = false;  ///< the 3PTT-2R format (kStatesHeader)
+  int t = -1;
+  std::vector<int> x, xd, xdd;      ///< per task coordinate
+  std::vector<double> scale;        ///< per task coordinate: file unit -> internal (deg -> rad or 1)
+  std::array<int, 6> wrench{-1, -1, -1, -1, -1, -1};
+  std::array<double, 6> wrench_scale{1, 1, 1, 1, 1, 1};
+};
+
+Layout legacy_layout(const mech::Machine& m, const std::string& path) {
+  const bool ok = m.task.size() == 5 && m.task[0].name == "x" && m.task[1].name == "y" && m.task[2].name == "z" &&
+                  m.task[3].head_joint >= 0 && m.task[4].head_joint >= 0;
+  if (!ok)
+    throw InvalidInput(fmt::format(
+        "{}:1: the header '{}' is the 3PTT-2R states format, for a machine whose task is x, y, z and two head joints; "
+        "machine {} has the task coordinates {}: give the columns by name (t, then each coordinate c with c_vel and "
+        "c_acc; see pkm inverse-dynamics --help)",
+        path, kStatesHeader, m.name, [&] {
+          std::string s;
+          for (const auto& c : m.task) s += (s.empty() ? "" : ", ") + c.name;
+          return s;
+        }()));
+  Layout L;
+  L.legacy = true;
+  L.t = 0;
+  for (int c = 0; c < 5; ++c) {
+    L.x.push_back(1 + c);
+    L.xd.push_back(6 + c);
+    L.xdd.push_back(11 + c);
+    L.scale.push_back(1.0);  // mm and rad already
+  }
+  for (int c = 0; c < 3; ++c) L.wrench[static_cast<std::size_t>(c)] = 16 + c;
+  return L;
+}
+
+Layout named_layout(const mech::Machine& m, const TableReader& table) {
+  Layout L;
+  std::vector<std::string> missing;
+  auto need = [&](const std::string& name) {
+    const int c = table.column(name);
+    if (c < 0) missing.push_back(name);
+    return c;
+  };
+  L.t = need("t");
+  std::vector<bool> used(table.columns().size(), false);
+  for (std::size_t i = 0; i < m.task.size(); ++i) {
+    const std::string& n = m.task[i].name;
+    L.x.push_back(need(n));
+    L.xd.push_back(need(n + "_vel"));
+    L.xdd.push_back(need(n + "_acc"));
+    L.scale.push_back(task_scale(m, i));
+  }
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 12; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 12) list += fmt::format(" and {} more", missing.size() - 12);
+    std::string units;
+    for (std::size_t i = 0; i < m.task.size(); ++i) units += fmt::format("{}{} ({})", i ? ", " : "", m.task[i].name, task_unit(m, i));
+    throw InvalidInput(fmt::format(
+        "{}:1: missing column{} {}\n  a states file of machine {} has t (s), then for each task coordinate c "
+        "the columns c, c_vel, c_acc (per s, per s^2): {}; optionally Fx, Fy, Fz (N), Mx, My, Mz (N mm)",
+        table.path(), missing.size() > 1 ? "s" : "", list, m.name, units));
+  }
+  for (int k = 0; k < 6; ++k) {
+    L.wrench[static_cast<std::size_t>(k)] = table.column(kWrenchNames[k]);
+  }
+  // columns pkm does not read: a warning (a typo would otherwise go unnoticed)
+  for (int c : L.x) used[static_cast<std::size_t>(c)] = true;
+  for (int c : L.xd) used[static_cast<std::size_t>(c)] = true;
+  for (int c : L.xdd) used[static_cast<std::size_t>(c)] = true;
+  used[static_cast<std::size_t>(L.t)] = true;
+  for (int c : L.wrench)
+    if (c >= 0) used[static_cast<std::size_t>(c)] = true;
+  std::string unused;
+  int n_unused = 0;
+  for (std::size_t c = 0; c < used.size(); ++c)
+    if (!used[c] && n_unused++ < 8) unused += (unused.empty() ? "" : ", ") + table.columns()[c];
+  if (n_unused > 0)
+    fmt::print(stderr, "warning: {}: column{} {}{} not used by machine {}\n", table.path(), n_unused > 1 ? "s" : "", unused,
+               n_unused > 8 ? fmt::format(" and {} more", n_unused - 8) : "", m.name);
+  return L;
+}
+
+std::string out_header(const mech::Machine& m, const dyn::MachineModel& model, bool legacy) {
+  if (legacy) return "t,s1,s2,s3,F1,F2,F3,T_C,T_A";
+  (void)m;
+  std::string h = "t";
+  for (const auto& a : model.actuators) h += fmt::format(",{0},{0}_effort", a.name);
+  for (const char* part : {"gravity", "inertial", "velocity", "tool"})
+    for (const auto& a : model.actuators) h += fmt::format(",{}_{}", a.name, part);
+  return h;
+}
+
+/// Per-state results kept until the chunk is written.
+struct Result {
+  PoseStatus status = PoseStatus::ok;
+  std::string message;
+};
+
 void run(const Options& o) {
   const auto resolved = resolve_machine(o.machine);
-  const ptt::Model model = machines::require_ptt3_2r(resolved, "inverse-dynamics");
+  const mech::Machine& m = resolved.machine;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
   install_interrupt_handlers();
-  StatesReader reader(o.states);
-  const ptt::Bodies bodies = ptt::bodies(model);
-  auto task = [](const StateRow& r) { return ptt::Vec5(r.v[1], r.v[2], r.v[3], r.v[4], r.v[5]); };
-  // per row only what the output needs (a Kinematics per row would be ~1 kB)
-  std::vector<StateRow> rows;
-  std::vector<ptt::Effort> eff;
-  std::vector<Vec3> s;
-  std::vector<PoseStatus> status;
+  TableReader table(o.states, "--states");
+  std::string compact = table.header();
+  compact.erase(std::remove(compact.begin(), compact.end(), ' '), compact.end());
+  const Layout lay = compact == kStatesHeader ? legacy_layout(m, o.states) : named_layout(m, table);
+  const int k = model.k;
+  const std::size_t ncol = table.columns().size();
+
+  std::vector<double> values;
+  std::vector<int> lines;
+  std::vector<Result> res;
+  std::vector<double> out_values;  // per state: actuator values (k), total, gravity, inertial, velocity, tool (5k)
   std::string text;
   std::optional<io::AtomicFile> out;  // opened with the first good chunk: a bad file writes nothing
-  // the joint limits of the machine's format-1 description (machines/3ptt-2r.yaml): a state that
-  // puts a joint outside them is refused as `pkm stiffness` refuses the pose (status limit, exit 3)
-  const mechanism::Machine& fm = resolved.machine;
-  std::vector<int> task_of;  // index of x, y, z, C, A in the format-1 task order
-  for (const char* n : {"x", "y", "z", "C", "A"}) task_of.push_back(fm.task_index(n));
-  const bool limits = fm.has_limits() && fm.task.size() == 5 &&
-                      std::none_of(task_of.begin(), task_of.end(), [](int k) { return k < 0; });
-  auto format1_task = [&](const StateRow& r, std::vector<double>& t) {
-    t.assign(5, 0.0);
-    for (std::size_t k = 0; k < 5; ++k) t[static_cast<std::size_t>(task_of[k])] = r.v[k + 1];
-  };
-  while (reader.next(rows, kChunkRows)) {
-    const auto n = static_cast<long>(rows.size());
-    eff.resize(rows.size());
-    s.resize(rows.size());
-    status.assign(rows.size(), PoseStatus::ok);
+  double t_prev = 0;
+  bool have_prev = false;
+  int prev_line = 0;
+  while (table.next(values, lines, kChunkRows)) {
+    const auto n = static_cast<long>(lines.size());
+    // time must increase (a states file is a trajectory)
+    for (long i = 0; i < n; ++i) {
+      const double t = values[static_cast<std::size_t>(i) * ncol + static_cast<std::size_t>(lay.t)];
+      if (have_prev && !(t > t_prev))
+        throw InvalidInput(fmt::format("{}:{}: column {} (t): time {} s does not increase (line {} has {} s)", o.states,
+                                       lines[static_cast<std::size_t>(i)], lay.t + 1, t, prev_line, t_prev));
+      t_prev = t;
+      prev_line = lines[static_cast<std::size_t>(i)];
+      have_prev = true;
+    }
+    res.assign(lines.size(), Result{});
+    out_values.assign(lines.size() * static_cast<std::size_t>(6 * k), 0.0);
 #pragma omp parallel
     {
-      ptt::Motions work;
-      mechanism::PoseData pd;  // per thread, warm-started along the states
-      std::vector<double> ft;
-      if (limits) mechanism::reset_to_home(fm, pd);
+      mech::PoseData pd;  // per thread, warm-started along the states
+      mech::reset_to_home(m, pd);
+      dyn::Workspace ws;
+      dyn::reset(m, model, pd, ws);
+      dyn::Efforts e;
+      Eigen::VectorXd q;
+      std::vector<double> x(static_cast<std::size_t>(k)), xd(static_cast<std::size_t>(k)), xdd(static_cast<std::size_t>(k));
 #pragma omp for schedule(static)
       for (long i = 0; i < n; ++i) {
         const auto si = static_cast<std::size_t>(i);
-        const double* v = rows[si].v;
-        const ptt::Vec5 xd(v[6], v[7], v[8], v[9], v[10]), xdd(v[11], v[12], v[13], v[14], v[15]);
-        const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[si]));
-        status[si] = k.status;
-        s[si] = k.s;
-        if (limits && k.status == PoseStatus::ok) {
-          format1_task(rows[si], ft);
-          // only the limit status is taken from the format-1 closure (the dedicated kinematics
-          // decides reachability and singularity)
-          if (mechanism::close_loops(fm, ft, pd) == PoseStatus::limit) status[si] = PoseStatus::limit;
-          if (pd.status != PoseStatus::ok) mechanism::reset_to_home(fm, pd);
+        const double* row = &values[si * ncol];
+        for (int c = 0; c < k; ++c) {
+          const auto cc = static_cast<std::size_t>(c);
+          x[cc] = row[lay.x[cc]] * lay.scale[cc];
+          xd[cc] = row[lay.xd[cc]] * lay.scale[cc];
+          xdd[cc] = row[lay.xdd[cc]] * lay.scale[cc];
         }
-        if (k.status == PoseStatus::ok)
-          ptt::inverse_dynamics(model, bodies, k, xd, xdd, Vec3(v[16], v[17], v[18]), work, eff[si]);
+        Vec6 W = Vec6::Zero();
+        for (int c = 0; c < 6; ++c)
+          if (lay.wrench[static_cast<std::size_t>(c)] >= 0) W(c) = row[lay.wrench[static_cast<std::size_t>(c)]];
+        PoseStatus st = mech::close_loops(m, x, pd);
+        if (st != PoseStatus::ok && st != PoseStatus::ill_conditioned) {  // from home, in case the warm start was far
+          mech::reset_to_home(m, pd);
+          st = mech::close_loops(m, x, pd);
+        }
+        if (st == PoseStatus::ill_conditioned) st = PoseStatus::ok;
+        if (st == PoseStatus::ok) {
+          pd.status = PoseStatus::ok;
+          st = dyn::task_terms(m, model, pd, xd.data(), xdd.data(), W, ws);
+          if (st != PoseStatus::ok)
+            res[si].message = "the actuators do not fix the task rates here (an actuation singularity)";
+        } else {
+          res[si].message = pd.message;
+        }
+        res[si].status = st;
+        if (st != PoseStatus::ok) {
+          mech::reset_to_home(m, pd);
+          continue;
+        }
+        dyn::efforts(model, ws, e);
+        dyn::actuator_values(model, pd, q);
+        double* o6 = &out_values[si * static_cast<std::size_t>(6 * k)];
+        for (int a = 0; a < k; ++a) {
+          o6[a] = q(a);
+          o6[k + a] = e.total(a);
+          o6[2 * k + a] = e.gravity(a);
+          o6[3 * k + a] = e.inertial(a);
+          o6[4 * k + a] = e.velocity(a);
+          o6[5 * k + a] = e.tool(a);
+        }
+        if (!std::all_of(o6, o6 + 6 * k, [](double v) { return std::isfinite(v); })) {
+          res[si].status = PoseStatus::singular;
+          res[si].message = "the efforts overflow (not finite)";
+        }
       }
     }
     throw_if_interrupted();
     text.clear();
-    if (!out) text = std::string(kOutHeader) + "\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (status[i] != PoseStatus::ok) {
-        // a malformed line later in the file is still reported first (exit 2), as when the
-        // whole file was read before solving: read the rest, then report the pose
-        const ptt::Kinematics k = ptt::inverse_kinematics(model, task(rows[i]));
-        std::string message = k.message;
-        if (status[i] == PoseStatus::limit) {  // the message of the closure from home
-          std::vector<double> ft;
-          format1_task(rows[i], ft);
-          mechanism::PoseData pd;
-          mechanism::reset_to_home(fm, pd);
-          mechanism::close_loops(fm, ft, pd);
-          if (!pd.message.empty()) message = pd.message;
-        }
-        PoseError e(status[i], fmt::format("{}:{}: state at t = {} s: {}", o.states, rows[i].line, rows[i].v[0], message));
-        while (reader.next(rows, kChunkRows)) throw_if_interrupted();
-        throw e;
+    if (!out) text = out_header(m, model, lay.legacy) + "\n";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double t = values[i * ncol + static_cast<std::size_t>(lay.t)];
+      if (res[i].status != PoseStatus::ok) {
+        // a malformed line later in the file is still reported first (exit 2): read the rest first
+        PoseError err(res[i].status, fmt::format("{}:{}: state at t = {} s: {}", o.states, lines[i], t, res[i].message));
+        while (table.next(values, lines, kChunkRows)) throw_if_interrupted();
+        throw err;
       }
-      const auto& tau = eff[i].total;
-      fmt::format_to(std::back_inserter(text), "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
-                     rows[i].v[0], s[i](0), s[i](1), s[i](2), tau(0), tau(1), tau(2), tau(3) / units::N_m,
-                     tau(4) / units::N_m);
+      const double* o6 = &out_values[i * static_cast<std::size_t>(6 * k)];
+      fmt::format_to(std::back_inserter(text), "{:.10g}", t);
+      auto effort_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::N_m : 1.0; };
+      auto value_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::deg : 1.0; };
+      if (lay.legacy) {  // s1 s2 s3 (mm), F1 F2 F3 (N), T_C T_A (N m)
+        for (int a = 0; a < 3; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[a]);
+        for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[k + a] / effort_unit(a));
+      } else {
+        for (int a = 0; a < k; ++a)
+          fmt::format_to(std::back_inserter(text), ",{:.10g},{:.10g}", o6[a] / value_unit(a), o6[k + a] / effort_unit(a));
+        for (int part = 2; part < 6; ++part)
+          for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[part * k + a] / effort_unit(a));
+      }
+      text += '\n';
     }
     if (!out) out.emplace(o.out);
     out->write(text);
   }
-  if (reader.count() == 0) throw InvalidInput(fmt::format("{}: no states after the header", o.states));
+  if (table.count() == 0) throw InvalidInput(fmt::format("{}: no states after the header", o.states));
   out->commit();
 }
 
@@ -123,14 +264,20 @@ const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand(
       "inverse-dynamics",
-      "Actuator efforts of the 3PTT-2R along task states (seed 001): screw forces (N) and C/A torques (N m)");
-  add_machine_flags(sub, opt->machine, ptt::kName, false);
+      "Actuator efforts of a machine with masses along task states: each actuator's value and effort (N for a "
+      "prismatic drive, N m for a revolute one), split into gravity, inertial, velocity-product and tool parts");
+  add_machine_flags(sub, opt->machine, "", false);
   sub->add_option("--states", opt->states,
-                  std::string("CSV with the header ") + kStatesHeader +
-                      " (platform centre mm, head angles rad, rates mm/s rad/s, accelerations mm/s^2 rad/s^2, "
-                      "force of the workpiece on the tool tip N)")
+                  "CSV of states, columns found by name: t (s); for each task coordinate c: c, c_vel, c_acc (mm or "
+                  "deg, per s, per s^2); optionally Fx, Fy, Fz (N), Mx, My, Mz (N mm), the wrench the workpiece "
+                  "exerts on the tool at the tool tip (at o without a head), B's axes. The 3PTT-2R header " +
+                      std::string(kStatesHeader) + " (mm, rad) is read too")
       ->required();
-  sub->add_option("--out", opt->out, std::string("output CSV: ") + kOutHeader + " (s, mm, N, N m)")->required();
+  sub->add_option("--out", opt->out,
+                  "output CSV: t (s); per actuator <name> (mm or deg, offset applied) and <name>_effort (N or N m); then "
+                  "<name>_gravity, <name>_inertial, <name>_velocity, <name>_tool (N or N m) per actuator. With the "
+                  "3PTT-2R header: t,s1,s2,s3,F1,F2,F3,T_C,T_A (s, mm, N, N m)")
+      ->required();
   sub->callback([opt] { run(*opt); });
 });
 

@@ -56,6 +56,7 @@ MachineModel dynamics_model(const Machine& m) {
   int f = 0;
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const auto& L = m.limbs[i];
+    const int limb_start = f;
     for (std::size_t j = 0; j < L.joints.size(); ++j) {
       const auto& J = L.joints[j];
       model.limb_joint_body.push_back(-1);
@@ -69,6 +70,7 @@ MachineModel dynamics_model(const Machine& m) {
         a.angular = J.type == mechanism::JointType::R;
         a.limb = static_cast<int>(i);
         a.freedom = f;
+        a.limb_freedom = f - limb_start;
         a.offset = J.offset;
         a.drive_inertia = J.drive_inertia;
         model.actuators.push_back(a);
@@ -301,6 +303,16 @@ double potential_energy(const MachineModel& model, const mechanism::Rates& r) {
     U -= b.mass * model.gravity.dot(P(b.com_home));
   }
   return U;
+}
+
+void actuator_values(const MachineModel& model, const PoseData& d, Eigen::VectorXd& out) {
+  out.resize(model.k);
+  for (int a = 0; a < model.k; ++a) {
+    const Actuator& A = model.actuators[static_cast<std::size_t>(a)];
+    const double v = A.limb >= 0 ? d.q[static_cast<std::size_t>(A.limb)][static_cast<std::size_t>(A.limb_freedom)]
+                                 : d.head[static_cast<std::size_t>(A.head_joint)];
+    out(a) = A.offset + v;
+  }
 }
 
 double max_coupling(const Eigen::MatrixXd& M) {

@@ -41,6 +41,7 @@ struct Actuator {
   bool angular = false;     ///< revolute (rad, N*mm) or prismatic (mm, N)
   int limb = -1;            ///< limb index, or -1 for a head joint
   int freedom = -1;         ///< flat freedom index (limb actuators)
+  int limb_freedom = -1;    ///< its index in the limb's PoseData::q (limb actuators)
   int head_joint = -1;      ///< head joint index (head actuators)
   int task = -1;            ///< the task coordinate it is (head actuators)
   double offset = 0;        ///< actuator reading at home (mm or rad)
@@ -112,6 +113,9 @@ void efforts(const MachineModel& model, Workspace& ws, Efforts& out);
 /// the last velocity_map() in `r`).
 double kinetic_energy(const Workspace& ws);
 double potential_energy(const MachineModel& model, const mechanism::Rates& r);
+
+/// Actuator values (offset + joint value, mm or rad) at the configuration `d`, into `out` (k).
+void actuator_values(const MachineModel& model, const mechanism::PoseData& d, Eigen::VectorXd& out);
 
 /// The largest normalised coupling |M_ij| / sqrt(M_ii M_jj), i != j (0 for k = 1).
 double max_coupling(const Eigen::MatrixXd& M);
