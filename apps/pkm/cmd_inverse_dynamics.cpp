@@ -15,6 +15,7 @@
 #include "pkm/core/units.hpp"
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/output.hpp"
+#include "pkm/io/text.hpp"
 #include "states_csv.hpp"
 #include "table_csv.hpp"
 
@@ -41,7 +42,6 @@ struct Layout {
   std::vector<int> x, xd, xdd;      ///< per task coordinate
   std::vector<double> scale;        ///< per task coordinate: file unit -> internal (deg -> rad or 1)
   std::array<int, 6> wrench{-1, -1, -1, -1, -1, -1};
-  std::array<double, 6> wrench_scale{1, 1, 1, 1, 1, 1};
 };
 
 Layout legacy_layout(const mech::Machine& m, const std::string& path) {
@@ -98,9 +98,7 @@ Layout named_layout(const mech::Machine& m, const TableReader& table) {
         "the columns c, c_vel, c_acc (per s, per s^2): {}; optionally Fx, Fy, Fz (N), Mx, My, Mz (N mm)",
         table.path(), missing.size() > 1 ? "s" : "", list, m.name, units));
   }
-  for (int k = 0; k < 6; ++k) {
-    L.wrench[static_cast<std::size_t>(k)] = table.column(kWrenchNames[k]);
-  }
+  for (int k = 0; k < 6; ++k) L.wrench[static_cast<std::size_t>(k)] = table.column(kWrenchNames[k]);
   // columns pkm does not read: a warning (a typo would otherwise go unnoticed)
   for (int c : L.x) used[static_cast<std::size_t>(c)] = true;
   for (int c : L.xd) used[static_cast<std::size_t>(c)] = true;
@@ -142,6 +140,10 @@ void run(const Options& o) {
   TableReader table(o.states, "--states");
   std::string compact = table.header();
   compact.erase(std::remove(compact.begin(), compact.end(), ' '), compact.end());
+  if (compact != kStatesHeader && table.column("th1") >= 0 && m.task_index("th1") < 0)
+    throw InvalidInput(fmt::format("{}:1: wrong header '{}'\n  expected the 3PTT-2R states header '{}' (mm, rad, mm/s, "
+                                   "rad/s, mm/s^2, rad/s^2, N), or columns named by the task coordinates (see --help)",
+                                   o.states, io::printable(table.header(), 200), kStatesHeader));
   const Layout lay = compact == kStatesHeader ? legacy_layout(m, o.states) : named_layout(m, table);
   const int k = model.k;
   const std::size_t ncol = table.columns().size();

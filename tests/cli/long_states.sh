@@ -32,15 +32,16 @@ paste -d, <(cut -d, -f1 "$TMP/s.csv") <(cut -d, -f1,9 "$TMP/e.csv") | awk -F, '
 
 # errors past the first chunk (line 70001 is in the second)
 head -70000 "$TMP/s.csv" > "$TMP/head.csv"
-bad_row="0.25,700,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0"  # out of reach
+bad_row="70,700,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0"  # out of reach, after the last time of head.csv
+bad_row3="0.001,700,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0"  # out of reach, at line 3
 { cat "$TMP/head.csv"; echo "70,0,0,abc,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0"; } > "$TMP/n.csv"
-expect_exit 2 'n.csv:70001: column 4 (z) is not a number' "$PKM" inverse-dynamics --states "$TMP/n.csv" --out "$TMP/out.csv"
+expect_exit 2 'n.csv:70001: column 4 (z) is not a number' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/n.csv" --out "$TMP/out.csv"
 expect_absent "$TMP/out.csv"
-{ head -2 "$TMP/head.csv"; echo "$bad_row"; tail -n +4 "$TMP/head.csv"; echo "70,0,0,500,0,0,0,0"; } > "$TMP/pn.csv"
-expect_exit 2 'pn.csv:70001: expected 19' "$PKM" inverse-dynamics --states "$TMP/pn.csv" --out "$TMP/out.csv"
+{ head -2 "$TMP/head.csv"; echo "$bad_row3"; tail -n +4 "$TMP/head.csv"; echo "70,0,0,500,0,0,0,0"; } > "$TMP/pn.csv"
+expect_exit 2 'pn.csv:70001: expected 19' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/pn.csv" --out "$TMP/out.csv"
 expect_absent "$TMP/out.csv"
 { cat "$TMP/head.csv"; echo "$bad_row"; } > "$TMP/u.csv"
-expect_exit 3 'u.csv:70001: state at t = 0.25 s: leg' "$PKM" inverse-dynamics --states "$TMP/u.csv" --out "$TMP/out.csv"
+expect_exit 3 'u.csv:70001: state at t = 70 s: .*leg' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/u.csv" --out "$TMP/out.csv"
 expect_absent "$TMP/out.csv"
 [ -z "$(ls -A "$TMP" | grep pkm-tmp)" ] && passes=$((passes + 1)) || fail "temporary file left after an error"
 finish

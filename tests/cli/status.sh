@@ -107,11 +107,11 @@ grep -q 'S1 *P \[200, 1050\] mm: at home 852.797 mm (inside)' "$TMP/stdout" || {
 # at z = 600 mm the saddles stand at 1052.8 mm, above the stroke [200, 1050] mm
 printf 't,x,y,z,th1,th2,vx,vy,vz,w1,w2,ax,ay,az,al1,al2,Fx,Fy,Fz\n0,0,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n0.1,0,0,600,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n' > "$TMP/states.csv"
 expect_exit 3 'states.csv:3: state at t = 0.1 s: pose x = 0 mm, y = 0 mm, z = 600 mm, C = 0 deg, A = 0 deg is outside the joint limits: joint S1 (P) of limb leg1 has actuator value 1052.8 mm, its limits [200, 1050] mm' \
-  "$PKM" inverse-dynamics --states "$TMP/states.csv" --out "$TMP/eff.csv"
+  "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/states.csv" --out "$TMP/eff.csv"
 expect_absent "$TMP/eff.csv"
 grep -q 'pkm: error (limit)' "$TMP/stderr" || { echo "FAIL: inverse-dynamics status"; fails=$((fails+1)); }
 head -2 "$TMP/states.csv" > "$TMP/states_ok.csv"
-"$PKM" inverse-dynamics --states "$TMP/states_ok.csv" --out "$TMP/eff_ok.csv" 2> "$TMP/stderr" \
+"$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/states_ok.csv" --out "$TMP/eff_ok.csv" 2> "$TMP/stderr" \
   && [ "$(wc -l < "$TMP/eff_ok.csv")" -eq 2 ] && passes=$((passes + 1)) \
   || { echo "FAIL: inverse-dynamics inside the limits: $(cat "$TMP/stderr")"; fails=$((fails+1)); }
 finish
