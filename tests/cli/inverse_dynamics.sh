@@ -56,7 +56,7 @@ expect 2 "does not exist" -- inverse-dynamics --machine nosuch.yaml --states "$t
 
 # ---- unreachable pose / joint limit: exit 3 naming the line and the time ----
 printf '%s\n%s\n0.25,700,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n' "$header" "$good_row" > "$tmp/u.csv"
-expect 3 "u.csv:3: state at t = 0.25 s: leg" -- inverse-dynamics --machine 3ptt-2r --states "$tmp/u.csv" --out "$tmp/out.csv"
+expect 3 "u.csv:3: state at t = 0.25 s: pose x = 700 mm, y = 0 mm, z = 500 mm, C = 0 deg, A = 0 deg is unreachable" -- inverse-dynamics --machine 3ptt-2r --states "$tmp/u.csv" --out "$tmp/out.csv"
 # the Hooke joints' limits of machines/3ptt-2r.yaml (each angle +-hooke deg from home)
 printf '%s\n0.5,240,0,500,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n' "$header" > "$tmp/l.csv"
 expect 3 "l.csv:2: state at t = 0.5 s: .* outside the joint limits: joint U" -- inverse-dynamics --machine 3ptt-2r --set hooke=10 --states "$tmp/l.csv" --out "$tmp/out.csv"

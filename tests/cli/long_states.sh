@@ -41,7 +41,7 @@ expect_absent "$TMP/out.csv"
 expect_exit 2 'pn.csv:70001: expected 19' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/pn.csv" --out "$TMP/out.csv"
 expect_absent "$TMP/out.csv"
 { cat "$TMP/head.csv"; echo "$bad_row"; } > "$TMP/u.csv"
-expect_exit 3 'u.csv:70001: state at t = 70 s: .*leg' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/u.csv" --out "$TMP/out.csv"
+expect_exit 3 'u.csv:70001: state at t = 70 s: pose x = 700 mm' "$PKM" inverse-dynamics --machine 3ptt-2r --states "$TMP/u.csv" --out "$TMP/out.csv"
 expect_absent "$TMP/out.csv"
 [ -z "$(ls -A "$TMP" | grep pkm-tmp)" ] && passes=$((passes + 1)) || fail "temporary file left after an error"
 finish
