@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
@@ -57,4 +61,333 @@ TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongATrajectory) {
     EXPECT_LT(rel(e.tool, ref.tau.external), 1e-9);
   }
   std::printf("worst relative difference of the efforts: %.3g\n", worst);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every gallery machine, with bodies given by the test on every link (so the checks do not depend
+// on which files carry masses): random masses, COMs and full inertia tensors, drive inertias.
+
+namespace {
+
+/// A random symmetric positive definite inertia (t*mm^2) of a body of mass m (t) and size s (mm).
+Mat3 random_inertia(std::mt19937& g, double m, double s) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Mat3 A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A(i, j) = u(g);
+  return m * s * s * (A * A.transpose() + 0.3 * Mat3::Identity()) / 3.0;
+}
+
+/// `m` with a body on every limb joint, the platform and every head joint; drive inertias on the
+/// actuators. Masses 1..20 kg; COMs within 30 % of the machine's size of the joint point.
+mech::Machine with_bodies(mech::Machine m, unsigned seed) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), mass(1e-3, 2e-2);
+  const double L = mech::machine_size(m);
+  auto body = [&](const Vec3& near) {
+    mech::Body b;
+    b.mass = mass(g);
+    b.com = near + 0.3 * L * Vec3(u(g), u(g), u(g));
+    b.inertia = random_inertia(g, b.mass, 0.2 * L);
+    return b;
+  };
+  for (auto& limb : m.limbs)
+    for (auto& J : limb.joints) {
+      J.body = body(J.has_point() ? J.at : m.home.head<3>());
+      if (J.actuated) J.drive_inertia = J.type == mech::JointType::P ? 0.2 : 5e2;  // t, t*mm^2
+    }
+  m.platform_body = body(m.home.head<3>());
+  for (auto& J : m.head.joints) {
+    J.body = body(J.at);
+    J.drive_inertia = 3e2;
+  }
+  return m;
+}
+
+/// A pose inside the machine's ranges (or near home), `f` of the way from the middle to the ends.
+std::vector<double> pose_in(const mech::Machine& m, std::mt19937& g, double f) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> x;
+  for (const auto& t : m.task) {
+    const double home = t.pose_index >= 0 ? m.home(t.pose_index) : 0.0;
+    const double mid = t.has_range ? 0.5 * (t.min + t.max) : home;
+    const double half = t.has_range ? 0.5 * (t.max - t.min) : (t.angular ? 0.1 : 0.05 * mech::machine_size(m));
+    x.push_back(mid + f * half * u(g));
+  }
+  return x;
+}
+
+/// Rates scaled to the machine: mm/s of about 20 % of its size, rad/s of about 0.5.
+Eigen::VectorXd random_rates(const mech::Machine& m, std::mt19937& g, double lin, double ang) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd v(static_cast<Eigen::Index>(m.task.size()));
+  for (std::size_t i = 0; i < m.task.size(); ++i) v(static_cast<Eigen::Index>(i)) = u(g) * (m.task[i].angular ? ang : lin);
+  return v;
+}
+
+std::vector<double> add(const std::vector<double>& x, const Eigen::VectorXd& a, double s, const Eigen::VectorXd& b, double s2) {
+  std::vector<double> y = x;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += s * a(static_cast<Eigen::Index>(i)) + s2 * b(static_cast<Eigen::Index>(i));
+  return y;
+}
+
+/// Closes `m` at `x` from `d` (a neighbouring configuration), asserting ok.
+void close_at(const mech::Machine& m, const std::vector<double>& x, mech::PoseData& d) {
+  const PoseStatus s = mech::close_loops(m, x, d);
+  ASSERT_TRUE(s == PoseStatus::ok || s == PoseStatus::ill_conditioned) << m.name << ": " << d.message;
+  d.status = PoseStatus::ok;
+}
+
+const std::vector<std::string>& gallery() {
+  static const std::vector<std::string> names = {"2upr-pru", "3-prs", "3-rrr", "3ptt-2r", "exechon", "hexaglide", "stewart", "tricept"};
+  return names;
+}
+
+/// Twist and acceleration of the link after limb joint (i, j) from the rates (prefix sums).
+void link_motion(const mech::Machine& m, const mech::Rates& r, int i, int j, const Eigen::VectorXd& xdd, Vec6& V, Vec6& A) {
+  V.setZero();
+  A.setZero();
+  const int jf = r.joint_start[static_cast<std::size_t>(i)] + j;
+  const int fend = r.freedom_start[static_cast<std::size_t>(jf)] +
+                   mech::freedoms(m.limbs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(j)].type);
+  for (int f = r.freedom_start[static_cast<std::size_t>(r.joint_start[static_cast<std::size_t>(i)])]; f < fend; ++f) {
+    V += r.xi.col(f) * r.u(f);
+    A += r.xi_dot.col(f) * r.u(f) + r.xi.col(f) * (r.U.row(f).dot(xdd) + r.u_dot_bias(f));
+  }
+}
+
+}  // namespace
+
+TEST(MachineRates, LinkVelocitiesAndAccelerationsMatchFiniteDifferencesOfTheClosure) {
+  // Bounds: the central differences' truncation (h^2 terms) and, for the second difference, the
+  // round-off of positions over h^2; measured worst 1.13e-8 (velocity), 8.8e-7 (acceleration),
+  // 8 machines x 3 poses. Along x(s) = x0 + s x_dot + s^2/2 x_ddot the link placements from close_loops, differenced
+  // (central, step h), against v + w x X and v_dot + w_dot x X + w x v_X of the rates module.
+  std::mt19937 g(7);
+  double worst_v = 0, worst_a = 0;
+  for (const auto& name : gallery()) {
+    const mech::Machine m = machines::resolve(name).machine;
+    const double L = mech::machine_size(m);
+    for (int trial = 0; trial < 3; ++trial) {
+      mech::PoseData d0, dp, dm;
+      mech::reset_to_home(m, d0);
+      const std::vector<double> x0 = pose_in(m, g, 0.3);
+      close_at(m, x0, d0);
+      const Eigen::VectorXd xd = random_rates(m, g, 0.2 * L, 0.5), xdd = random_rates(m, g, 0.5 * L, 1.0);
+      mech::Rates r;
+      mech::reset_rates(m, d0, r);
+      mech::velocity_map(m, d0, r);
+      mech::acceleration_bias(m, d0, xd.data(), r);
+      const mech::Rates r0 = r;  // placements at s = 0
+      const double h = 1e-4;
+      dp = d0;
+      dm = d0;
+      close_at(m, add(x0, xd, h, xdd, 0.5 * h * h), dp);
+      close_at(m, add(x0, xd, -h, xdd, 0.5 * h * h), dm);
+      mech::Rates rp = r, rm = r;
+      mech::velocity_map(m, dp, rp);
+      mech::velocity_map(m, dm, rm);
+      for (std::size_t i = 0; i < m.limbs.size(); ++i)
+        for (std::size_t j = 0; j < m.limbs[i].joints.size(); ++j) {
+          const std::size_t jf = static_cast<std::size_t>(r0.joint_start[i]) + j;
+          Vec6 V, A;
+          link_motion(m, r0, static_cast<int>(i), static_cast<int>(j), xdd, V, A);
+          // a point of the link: its joint's home point moved 0.2 L off
+          const Vec3 Xh = (m.limbs[i].joints[j].has_point() ? m.limbs[i].joints[j].at : m.home.head<3>()) + Vec3(0.2 * L, -0.1 * L, 0.15 * L);
+          const Vec3 X0 = r0.after_joint[jf](Xh), Xp = rp.after_joint[jf](Xh), Xm = rm.after_joint[jf](Xh);
+          const Vec3 v_fd = (Xp - Xm) / (2 * h), a_fd = (Xp - 2 * X0 + Xm) / (h * h);
+          const Vec3 w = V.tail<3>(), vX = V.head<3>() + w.cross(X0);
+          const Vec3 aX = A.head<3>() + A.tail<3>().cross(X0) + w.cross(vX);
+          const double vs = std::max(vX.norm(), 0.2 * L), as = std::max(aX.norm(), 0.5 * L);
+          worst_v = std::max(worst_v, (v_fd - vX).norm() / vs);
+          worst_a = std::max(worst_a, (a_fd - aX).norm() / as);
+          EXPECT_LT((v_fd - vX).norm() / vs, 2e-8) << name << " limb " << i << " joint " << j;
+          EXPECT_LT((a_fd - aX).norm() / as, 2e-6) << name << " limb " << i << " joint " << j;
+        }
+    }
+  }
+  std::printf("worst relative difference: velocity %.3g, acceleration %.3g\n", worst_v, worst_a);
+}
+
+namespace {
+
+/// Task-space terms at (x, xd, xdd) of machine m with `model`, closing from `d`.
+struct Eval {
+  Eigen::MatrixXd M;
+  Eigen::VectorXd Cxd, G, lhs;  // lhs = M xdd + C xd + G
+  double T = 0, U = 0;
+  Eigen::VectorXd tau, qd;      // efforts and actuator rates
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_tool;
+};
+Eval evaluate(const mech::Machine& m, const dyn::MachineModel& model, mech::PoseData& d, const std::vector<double>& x,
+              const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd, const Vec6& W = Vec6::Zero()) {
+  close_at(m, x, d);
+  dyn::Workspace ws;
+  dyn::reset(m, model, d, ws);
+  EXPECT_EQ(dyn::task_terms(m, model, d, xd.data(), xdd.data(), W, ws), PoseStatus::ok);
+  Eval e;
+  e.M = ws.terms.M;
+  e.Cxd = ws.terms.Cxd;
+  e.G = ws.terms.G;
+  e.lhs = ws.terms.Mxdd + e.Cxd + e.G;
+  e.T = dyn::kinetic_energy(ws);
+  e.U = dyn::potential_energy(model, ws.rates);
+  dyn::Efforts ef;
+  dyn::efforts(model, ws, ef);
+  e.tau = ef.total;
+  e.qd = ws.terms.Ja * xd;
+  e.J_tool = ws.terms.J_tool;
+  return e;
+}
+
+}  // namespace
+
+TEST(MachineDynamics, LagrangeOnTheMassMatrixAndPotentialAgreesWithKane) {
+  // Second formulation: Q = M x_ddot + M_dot x_dot - 1/2 d(x_dot^T M x_dot)/dx + dU/dx with M(x)
+  // and U(x) from the closure at neighbouring poses, central differences of step h in every task
+  // coordinate. Bound: the differences' truncation, measured worst 2.34e-9 (8 machines x 2 states).
+  std::mt19937 g(11);
+  double worst = 0;
+  for (const auto& name : gallery()) {
+    const mech::Machine m = with_bodies(machines::resolve(name).machine, 3);
+    const dyn::MachineModel model = dyn::dynamics_model(m);
+    const double L = mech::machine_size(m);
+    const auto k = static_cast<Eigen::Index>(m.task.size());
+    for (int trial = 0; trial < 2; ++trial) {
+      mech::PoseData d;
+      mech::reset_to_home(m, d);
+      const std::vector<double> x0 = pose_in(m, g, 0.3);
+      const Eigen::VectorXd xd = random_rates(m, g, 0.2 * L, 0.5), xdd = random_rates(m, g, 0.5 * L, 1.0);
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+      const Eval e0 = evaluate(m, model, d, x0, xd, xdd);
+      Eigen::VectorXd Q = e0.M * xdd;
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const double h = m.task[static_cast<std::size_t>(j)].angular ? 1e-5 : 1e-5 * L;
+        std::vector<double> xp = x0, xm = x0;
+        xp[static_cast<std::size_t>(j)] += h;
+        xm[static_cast<std::size_t>(j)] -= h;
+        mech::PoseData dp = d, dm = d;
+        const Eval ep = evaluate(m, model, dp, xp, zero, zero), em = evaluate(m, model, dm, xm, zero, zero);
+        const Eigen::MatrixXd dM = (ep.M - em.M) / (2 * h);
+        Q += dM * xd * xd(j);                  // M_dot x_dot
+        Q(j) -= 0.5 * xd.dot(dM * xd);         // -1/2 d(x_dot^T M x_dot)/dx_j
+        Q(j) += (ep.U - em.U) / (2 * h);       // dU/dx_j
+      }
+      const double r = rel(Q, e0.lhs);
+      worst = std::max(worst, r);
+      EXPECT_LT(r, 5e-9) << name << "\nLagrange " << Q.transpose() << "\nKane     " << e0.lhs.transpose();
+    }
+  }
+  std::printf("worst relative difference Lagrange vs Kane: %.3g\n", worst);
+}
+
+TEST(MachineDynamics, PowerOfTheEffortsIsTheRateOfTheEnergy) {
+  // Along x(t) = x0 + a sin(w t) (every machine, random bodies, a tool wrench): d(T + U)/dt from a
+  // central difference of step dt against tau . q_dot + W . (J_tool x_dot); the residual is the
+  // difference's truncation, of order 2 in dt: halving dt divides it by about 4.
+  std::mt19937 g(5);
+  double worst = 0;
+  for (const auto& name : gallery()) {
+    const mech::Machine m = with_bodies(machines::resolve(name).machine, 9);
+    const dyn::MachineModel model = dyn::dynamics_model(m);
+    const double L = mech::machine_size(m);
+    const std::vector<double> x0 = pose_in(m, g, 0.2);
+    const Eigen::VectorXd a = random_rates(m, g, 0.05 * L, 0.1), w = random_rates(m, g, 3.0, 3.0).cwiseAbs();
+    Vec6 W;
+    W << 120, -80, 60, 3e3, -2e3, 1e3;  // N, N*mm
+    auto state = [&](double t, std::vector<double>& x, Eigen::VectorXd& xd, Eigen::VectorXd& xdd) {
+      x = x0;
+      xd.resize(a.size());
+      xdd.resize(a.size());
+      for (Eigen::Index i = 0; i < a.size(); ++i) {
+        x[static_cast<std::size_t>(i)] += a(i) * std::sin(w(i) * t);
+        xd(i) = a(i) * w(i) * std::cos(w(i) * t);
+        xdd(i) = -a(i) * w(i) * w(i) * std::sin(w(i) * t);
+      }
+    };
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const double t = 0.3;
+    std::vector<double> x;
+    Eigen::VectorXd xd, xdd;
+    state(t, x, xd, xdd);
+    const Eval e = evaluate(m, model, d, x, xd, xdd, W);
+    const double power = e.tau.dot(e.qd) + W.dot(e.J_tool * xd);
+    double res[2];
+    for (int s = 0; s < 2; ++s) {
+      const double dt = 1e-3 / (1 << s);
+      mech::PoseData dp = d, dm = d;
+      state(t + dt, x, xd, xdd);
+      const Eval ep = evaluate(m, model, dp, x, xd, xdd);
+      state(t - dt, x, xd, xdd);
+      const Eval em = evaluate(m, model, dm, x, xd, xdd);
+      res[s] = std::abs((ep.T + ep.U - em.T - em.U) / (2 * dt) - power);
+    }
+    const double scale = std::abs(power) + e.tau.cwiseAbs().dot(e.qd.cwiseAbs());
+    worst = std::max(worst, res[0] / scale);
+    EXPECT_LT(res[0] / scale, 1.5e-6) << name;  // measured worst 7.8e-7
+    EXPECT_NEAR(res[0] / res[1], 4.0, 0.2) << name << ": residuals " << res[0] << ", " << res[1];
+  }
+  std::printf("worst relative power residual at dt = 1 ms: %.3g\n", worst);
+}
+
+TEST(MachineDynamics, MassMatrixIsSymmetricPositiveDefiniteBeforeAnySymmetrisation) {
+  std::mt19937 g(2);
+  for (const auto& name : gallery()) {
+    const mech::Machine m = with_bodies(machines::resolve(name).machine, 4);
+    const dyn::MachineModel model = dyn::dynamics_model(m);
+    const auto k = static_cast<Eigen::Index>(m.task.size());
+    for (int trial = 0; trial < 3; ++trial) {
+      mech::PoseData d;
+      mech::reset_to_home(m, d);
+      const Eval e = evaluate(m, model, d, pose_in(m, g, 0.4), Eigen::VectorXd::Zero(k), Eigen::VectorXd::Zero(k));
+      // round-off: a sum of 6x6 triple products per body
+      EXPECT_LE((e.M - e.M.transpose()).cwiseAbs().maxCoeff(), test::tol::roundoff * e.M.cwiseAbs().maxCoeff()) << name;
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(e.M);
+      EXPECT_GT(es.eigenvalues().minCoeff(), 0.0) << name;
+    }
+  }
+}
+
+TEST(MachineDynamics, PointMassOnATranslatingPlatformIsTheTextbookJacobianTransposeForm) {
+  // The 3PTT-2R's parallel part with its only mass a point on the platform centre and no head
+  // mass: tau_s = J^-T m (a - g), J the dedicated kinematics' s_dot = J p_dot; head torques zero.
+  const auto res = machines::resolve("3ptt-2r");
+  mech::Machine m = res.machine;
+  for (auto& l : m.limbs)
+    for (auto& J : l.joints) J.body.reset();
+  for (auto& J : m.head.joints) J.body.reset();
+  mech::Body b;
+  b.mass = 0.05;  // 50 kg
+  b.com = m.home.head<3>();
+  m.platform_body = b;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
+  std::mt19937 g(3);
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::vector<double> x = pose_in(m, g, 0.5);
+    const Eigen::VectorXd xd = random_rates(m, g, 200, 1), xdd = random_rates(m, g, 2000, 3);
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const Eval e = evaluate(m, model, d, x, xd, xdd);
+    const ptt::Kinematics k = ptt::inverse_kinematics_checked(*res.ptt3_2r, ptt::Vec5(x[0], x[1], x[2], x[3], x[4]));
+    const Vec3 f = b.mass * (xdd.head<3>() - m.gravity);
+    const Vec3 tau_s = k.J.transpose().lu().solve(f);
+    EXPECT_LT((e.tau.head<3>() - tau_s).norm(), test::tol::roundoff * 1e2 * tau_s.norm()) << e.tau.transpose();
+    EXPECT_LT(e.tau.tail<2>().norm(), test::tol::roundoff * 1e2 * tau_s.norm());
+  }
+}
+
+TEST(MachineDynamics, AMachineWithoutMassesIsRefusedNamingWhatIsMissing) {
+  mech::Machine m = machines::resolve("3ptt-2r").machine;
+  for (auto& l : m.limbs)
+    for (auto& J : l.joints) J.body.reset();
+  for (auto& J : m.head.joints) J.body.reset();
+  m.platform_body.reset();
+  try {
+    (void)dyn::dynamics_model(m);
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("no masses"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("`body`"), std::string::npos) << e.what();
+  }
 }
