@@ -288,6 +288,21 @@ void efforts(const MachineModel& model, Workspace& ws, Efforts& out) {
   out.total = out.inertial + out.velocity + out.gravity + out.tool;
 }
 
+ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws) {
+  const int k = model.k;
+  // J_a^-1 = C (R J_a C)^-1 R
+  Eigen::MatrixXd inv = ws.lu.solve(Eigen::MatrixXd(ws.row_scale.asDiagonal()));
+  inv = ws.col_scale.asDiagonal() * inv;
+  ActuatorSpace out;
+  out.M = inv.transpose() * ws.terms.M * inv;
+  Efforts e;
+  efforts(model, ws, e);
+  out.Cqd = e.velocity;
+  out.G = e.gravity;
+  (void)k;
+  return out;
+}
+
 double kinetic_energy(const Workspace& ws) { return 0.5 * ws.x_dot.dot(ws.terms.M * ws.x_dot); }
 
 double potential_energy(const MachineModel& model, const mechanism::Rates& r) {

@@ -11,6 +11,7 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/machining/simulation.hpp"
 #include "ptt3_2r/trajectory.hpp"
 
 using namespace pkm;
@@ -54,11 +55,11 @@ TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongATrajectory) {
     Eigen::VectorXd tref = ref.tau.total;
     const double r = rel(e.total, tref);
     worst = std::max(worst, r);
-    EXPECT_LT(r, 1e-9) << "t = " << t << "\ngeneric " << e.total.transpose() << "\ndedicated " << tref.transpose();
-    EXPECT_LT(rel(e.gravity, ref.tau.gravity), 1e-9);
-    EXPECT_LT(rel(e.inertial, ref.tau.inertial), 1e-9);
-    EXPECT_LT(rel(e.velocity, ref.tau.coriolis), 1e-9);
-    EXPECT_LT(rel(e.tool, ref.tau.external), 1e-9);
+    EXPECT_LT(r, 2e4 * test::tol::eps) << "t = " << t << "\ngeneric " << e.total.transpose() << "\ndedicated " << tref.transpose();
+    EXPECT_LT(rel(e.gravity, ref.tau.gravity), 2e4 * test::tol::eps);
+    EXPECT_LT(rel(e.inertial, ref.tau.inertial), 2e4 * test::tol::eps);
+    EXPECT_LT(rel(e.velocity, ref.tau.coriolis), 2e4 * test::tol::eps);
+    EXPECT_LT(rel(e.tool, ref.tau.external), 2e4 * test::tol::eps);
   }
   std::printf("worst relative difference of the efforts: %.3g\n", worst);
 }
@@ -390,4 +391,57 @@ TEST(MachineDynamics, AMachineWithoutMassesIsRefusedNamingWhatIsMissing) {
     EXPECT_NE(std::string(e.what()).find("no masses"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("`body`"), std::string::npos) << e.what();
   }
+}
+
+TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongTheMachiningCasesAndAtRandomStates) {
+  // efforts and their parts, M_q, C_q q_dot and G_q in the actuator coordinates. Both models are
+  // exact, so only round-off differs: bound 2e4 eps relative (measured worst 4.4e-13 = 2000 eps,
+  // in the velocity-product part, small next to the others; the issue asks for 1e-9)
+  const auto res = machines::resolve("3ptt-2r");
+  const mech::Machine& m = res.machine;
+  const ptt::Model& pm = *res.ptt3_2r;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
+  double worst = 0;
+  auto compare = [&](const ptt::Vec5& x, const ptt::Vec5& xd, const ptt::Vec5& xdd, const Vec3& F, mech::PoseData& d) {
+    close_at(m, as_task(x), d);
+    dyn::Workspace ws;
+    dyn::reset(m, model, d, ws);
+    Vec6 W;
+    W << F, Vec3::Zero();
+    ASSERT_EQ(dyn::task_terms(m, model, d, xd.data(), xdd.data(), W, ws), PoseStatus::ok);
+    dyn::Efforts e;
+    dyn::efforts(model, ws, e);
+    const dyn::ActuatorSpace as = dyn::actuator_space(model, ws);
+    const ptt::InverseDynamics ref = ptt::inverse_dynamics_checked(pm, x, xd, xdd, F);
+    const ptt::JointSpace js = ptt::joint_space(pm, ptt::inverse_kinematics_checked(pm, x), xd);
+    const double r[] = {rel(e.total, ref.tau.total), rel(e.inertial, ref.tau.inertial), rel(e.velocity, ref.tau.coriolis),
+                        rel(e.gravity, ref.tau.gravity), (as.M - js.M).norm() / js.M.norm(), rel(as.G, js.G)};
+    const double bound = 2e4 * test::tol::eps;
+    for (double v : r) {
+      worst = std::max(worst, v);
+      EXPECT_LT(v, bound) << "x = " << x.transpose();
+    }
+    if (xd.norm() > 0) {
+      worst = std::max(worst, rel(as.Cqd, js.Cqd));
+      EXPECT_LT(rel(as.Cqd, js.Cqd), bound);
+    }
+  };
+  for (const auto& name : machining::case_names()) {
+    const auto samples = machining::simulate(pm, machining::named_case(name));
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    for (std::size_t i = 0; i < samples.size(); i += std::max<std::size_t>(1, samples.size() / 60)) {
+      const auto& s = samples[i];
+      compare(s.x, s.x_dot, s.x_ddot, s.force.total, d);
+    }
+  }
+  std::mt19937 g(13);
+  for (int trial = 0; trial < 30; ++trial) {
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const std::vector<double> x = pose_in(m, g, 0.8);
+    const Eigen::VectorXd xd = random_rates(m, g, 300, 2), xdd = random_rates(m, g, 3000, 10);
+    compare(ptt::Vec5(x[0], x[1], x[2], x[3], x[4]), xd, xdd, Vec3(30, -20, 50), d);
+  }
+  std::printf("worst relative difference (efforts, parts, M_q, C_q q_dot, G_q): %.3g\n", worst);
 }

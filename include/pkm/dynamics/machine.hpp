@@ -108,6 +108,16 @@ PoseStatus task_terms(const mechanism::Machine& m, const MachineModel& model, co
 /// (the task-space form), split in the actuator coordinates (see Efforts).
 void efforts(const MachineModel& model, Workspace& ws, Efforts& out);
 
+/// The actuator-space form at the last task_terms() (q the actuator values, q_dot = J_a x_dot):
+///   M_q = J_a^-T M J_a^-1,  C_q q_dot = J_a^-T (C x_dot - M J_a^-1 (J_a)_dot x_dot),  G_q = J_a^-T G,
+/// so that M_q q_ddot + C_q q_dot + G_q = tau + J_a^-T J_tool^T W_tool. M_q in t (prismatic
+/// pairs), t*mm (mixed), t*mm^2 (revolute pairs). Allocates (for reports, not per state).
+struct ActuatorSpace {
+  Eigen::MatrixXd M;
+  Eigen::VectorXd Cqd, G;
+};
+ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws);
+
 /// Kinetic energy 1/2 x_dot^T M x_dot (N*mm) and gravity potential -sum m g . com (N*mm, zero at
 /// O), both at the configuration of the last task_terms() (the potential from the placements of
 /// the last velocity_map() in `r`).
