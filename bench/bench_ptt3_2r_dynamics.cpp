@@ -2,6 +2,10 @@
 // two threads) against a straightforward baseline in the same run (dynamic-size Eigen: form
 // every body's Jacobians as MatrixXd, assemble M and the bias force, solve J_a^T tau = Q by LU).
 // Goal (issue 3): >= 1 million points per second on two cores.
+// And the generic path of any format-1 machine on machines/3ptt-2r.yaml (pkm/dynamics/machine.hpp:
+// loop closure warm-started along the path, the velocity and acceleration closure, Kane's sums
+// over the file's bodies), whole and without the closure. Goal (the dynamics issue): within 3x of
+// the dedicated model, and >= 0.5 M points/s on two cores.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -10,7 +14,9 @@
 #include <ctime>
 #include <vector>
 
+#include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
+#include "pkm/machines/registry.hpp"
 
 namespace {
 
@@ -121,8 +127,55 @@ void BM_pkm_fixed_size(benchmark::State& state) {
   set_counters(state, pts.size(), process_cpu_s() - c0);
 }
 
+// The generic path: close_loops (warm start), task_terms, efforts. With closure = false the
+// closure is skipped and every point reuses the configuration of the first: the rates and Kane
+// part alone.
+void generic(benchmark::State& state, bool closure) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto res = pkm::machines::resolve("3ptt-2r");
+  const pkm::mechanism::Machine& m = res.machine;
+  const pkm::dynamics::MachineModel model = pkm::dynamics::dynamics_model(m);
+  const auto& pts = points();
+  const long n = static_cast<long>(pts.size());
+  std::vector<double> out(pts.size());
+  const double c0 = process_cpu_s();
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    {
+      pkm::mechanism::PoseData d;
+      pkm::mechanism::reset_to_home(m, d);
+      pkm::dynamics::Workspace ws;
+      pkm::dynamics::reset(m, model, d, ws);
+      pkm::dynamics::Efforts e;
+      std::vector<double> x(5);
+      const auto& p0 = pts[0];
+      for (int c = 0; c < 5; ++c) x[static_cast<std::size_t>(c)] = p0.x(c);
+      pkm::mechanism::close_loops(m, x, d);
+      pkm::Vec6 W = pkm::Vec6::Zero();
+#pragma omp for schedule(static)
+      for (long i = 0; i < n; ++i) {
+        const auto& p = pts[static_cast<std::size_t>(i)];
+        if (closure) {
+          for (int c = 0; c < 5; ++c) x[static_cast<std::size_t>(c)] = p.x(c);
+          pkm::mechanism::close_loops(m, x, d);
+        }
+        W.head<3>() = p.F;
+        pkm::dynamics::task_terms(m, model, d, p.xd.data(), p.xdd.data(), W, ws);
+        pkm::dynamics::efforts(model, ws, e);
+        out[static_cast<std::size_t>(i)] = e.total(0);
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  set_counters(state, pts.size(), process_cpu_s() - c0);
+}
+void BM_generic_format1(benchmark::State& state) { generic(state, true); }
+void BM_generic_format1_without_closure(benchmark::State& state) { generic(state, false); }
+
 }  // namespace
 
+BENCHMARK(BM_generic_format1)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_generic_format1_without_closure)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_baseline_dynamic_eigen)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_pkm_fixed_size)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

@@ -4,10 +4,11 @@
 //   xi_i u_dot_i + sum_f xi_dot_f u_f = V_dot,      V_dot = A rho_ddot + c(rho_dot)
 // In the scaled coordinates of the rank tests (twists about p, translations per machine length,
 // translation freedoms in machine lengths) each limb's twists W_i span a space of the home rank
-// r_i: the eigenvectors of W_i W_i^T split B's twists into that range and its complement K_i.
-// A platform twist is admissible when K_i V = 0 for every limb: that fixes the free pose
-// coordinates' rates by least squares over all limbs (consistent at a closed pose), and then
-// u_i = W_i^+ V, the minimum-norm rates of the limb.
+// r_i, with the orthogonal projector Pi_i onto it. A platform twist is admissible when
+// (1 - Pi_i) D V = 0 for every limb (D the scaling): that fixes the free pose coordinates' rates by
+// least squares over all limbs (consistent at a closed pose), with Q_i = D^T (1 - Pi_i) D, and then
+// u_i = W_i^+ D V, the minimum-norm rates of the limb. Independent twists (r_i = freedoms <= 6, the
+// usual case) take a Cholesky factor of W_i^T W_i; otherwise the eigenvectors of W_i W_i^T.
 #include "pkm/mechanism/rates.hpp"
 
 #include <Eigen/Cholesky>
@@ -28,8 +29,9 @@ struct mechanism::Rates::Work {
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   std::vector<LimbPinv> P;  ///< per limb: u_i = P_i V (freedom rates from a twist about O)
-  std::vector<Rows> K;      ///< per limb: K_i V = 0 for an admissible twist V about O
-  std::vector<Small> KA;    ///< per limb: K_i A_free
+  std::vector<Mat6> Q;      ///< per limb: V^T Q_i V = 0 for an admissible twist V about O
+  Mat6 Qsum = Mat6::Zero(); ///< sum of the Q_i
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> A_free;  ///< the columns of A of the free coordinates
   std::vector<int> offset, nfree, rank;  ///< per limb: first freedom, freedoms, home rank
   std::vector<double> colscale;          ///< per freedom: L (translation) or 1 (rotation)
   Mat6 A = Mat6::Zero();                 ///< pose-coordinate rates -> platform twist
@@ -72,16 +74,14 @@ void reset_rates(const Machine& m, const PoseData& d, Rates& r) {
   for (const auto& t : m.task) w->task_pose.push_back(t.pose_index);
   const std::size_t nl = m.limbs.size();
   w->P.resize(nl);
-  w->K.resize(nl);
-  w->KA.resize(nl);
+  w->Q.assign(nl, Mat6::Zero());
+  w->A_free.setZero(6, pw.n_free);
   for (std::size_t i = 0; i < nl; ++i) {
     const LimbLayout& lay = pw.limbs[i];
     w->offset.push_back(lay.offset);
     w->nfree.push_back(lay.freedoms);
     w->rank.push_back(lay.rank_all);
     w->P[i].setZero(lay.freedoms, 6);
-    w->K[i].setZero(6 - lay.rank_all, 6);
-    w->KA[i].setZero(6 - lay.rank_all, pw.n_free);
   }
   r.k = static_cast<int>(m.task.size());
   r.n_theta = pw.n_theta;
@@ -167,26 +167,43 @@ void velocity_map(const Machine& m, const PoseData& d, Rates& r) {
     Rates::Work::LimbPinv Ws(nf, 6);  // W_i^T (freedoms x 6), fixed capacity: no allocation
     for (int k = 0; k < nf; ++k)
       Ws.row(k) = (w.colscale[static_cast<std::size_t>(off + k)] * (D * r.xi.col(off + k))).transpose();
-    const Mat6 Gm = Ws.transpose() * Ws;
-    es.compute(Gm);
-    const Vec6& lam = es.eigenvalues();  // ascending
-    const Mat6& E = es.eigenvectors();
-    // range: the rk largest; complement: the 6 - rk smallest
-    Mat6 Pinv = Mat6::Zero();  // (W W^T)^+ on the range
-    for (int k = 6 - rk; k < 6; ++k) Pinv.noalias() += E.col(k) * E.col(k).transpose() / lam(k);
-    w.P[i].noalias() = Ws * (Pinv * D);
+    Mat6 proj;  // Pi_i
+    bool done = false;
+    if (rk == nf && nf <= 6) {  // independent twists: Pi = W (W^T W)^-1 W^T, W^+ = (W^T W)^-1 W^T
+      using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+      const Gram Gm = Ws * Ws.transpose();
+      const Eigen::LLT<Gram> llt(Gm);
+      if (llt.info() == Eigen::Success) {
+        const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> X = llt.solve(Ws);  // (W^T W)^-1 W^T
+        proj.noalias() = Ws.transpose() * X;
+        w.P[i].noalias() = X * D;
+        done = true;
+      }
+    }
+    if (!done) {  // dependent twists (an idle freedom): the range of the rk largest eigenvalues
+      es.compute(Ws.transpose() * Ws);
+      const Vec6& lam = es.eigenvalues();  // ascending
+      const Mat6& E = es.eigenvectors();
+      Mat6 Ginv = Mat6::Zero();  // (W W^T)^+ on the range
+      proj.setZero();
+      for (int k = 6 - rk; k < 6; ++k) {
+        Ginv.noalias() += E.col(k) * E.col(k).transpose() / lam(k);
+        proj.noalias() += E.col(k) * E.col(k).transpose();
+      }
+      w.P[i].noalias() = Ws * (Ginv * D);
+    }
     for (int k = 0; k < nf; ++k) w.P[i].row(k) *= w.colscale[static_cast<std::size_t>(off + k)];
-    for (int k = 0; k < 6 - rk; ++k) w.K[i].row(k) = E.col(k).transpose() * D;
-    for (int f = 0; f < w.n_free; ++f)
-      w.KA[i].col(f) = w.K[i] * w.A.col(w.free_index[static_cast<std::size_t>(f)]);
+    w.Q[i].noalias() = D.transpose() * (Mat6::Identity() - proj) * D;
   }
   r.platform_placement.R = d.R * platform_rotation(m, m.home.tail<3>()).transpose();
   r.platform_placement.t = d.p - r.platform_placement.R * m.home.head<3>();
 
-  // the free pose coordinates: least squares over every limb's admissibility rows
+  // the free pose coordinates: least squares over every limb's admissibility conditions
   if (w.n_free > 0) {
-    w.N.setZero();
-    for (std::size_t i = 0; i < m.limbs.size(); ++i) w.N.noalias() += w.KA[i].transpose() * w.KA[i];
+    w.Qsum.setZero();
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) w.Qsum += w.Q[i];
+    for (int f = 0; f < w.n_free; ++f) w.A_free.col(f) = w.A.col(w.free_index[static_cast<std::size_t>(f)]);
+    w.N.noalias() = w.A_free.transpose() * w.Qsum * w.A_free;
     w.ldlt.compute(w.N);
   }
   for (int j = 0; j < r.k; ++j) {
@@ -195,9 +212,7 @@ void velocity_map(const Machine& m, const PoseData& d, Rates& r) {
     if (pi >= 0) {
       rho(pi) = 1.0;
       if (w.n_free > 0) {
-        const Vec6 V0 = w.A.col(pi);
-        w.b.setZero();
-        for (std::size_t i = 0; i < m.limbs.size(); ++i) w.b.noalias() += w.KA[i].transpose() * (w.K[i] * V0);
+        w.b.noalias() = w.A_free.transpose() * (w.Qsum * w.A.col(pi));
         w.rho_free = w.ldlt.solve(-w.b);
         for (int f = 0; f < w.n_free; ++f) rho(w.free_index[static_cast<std::size_t>(f)]) = w.rho_free(f);
       }
@@ -261,9 +276,9 @@ void acceleration_bias(const Machine& m, const PoseData& d, const double* x_dot,
   }
   Vec6 pose_acc = Vec6::Zero();
   if (w.n_free > 0) {
-    w.b.setZero();
-    for (std::size_t i = 0; i < m.limbs.size(); ++i)
-      w.b.noalias() += w.KA[i].transpose() * (w.K[i] * (c_bias - w.beta.col(static_cast<Eigen::Index>(i))));
+    Vec6 q = w.Qsum * c_bias;
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) q.noalias() -= w.Q[i] * w.beta.col(static_cast<Eigen::Index>(i));
+    w.b.noalias() = w.A_free.transpose() * q;
     w.rho_free = w.ldlt.solve(-w.b);
     for (int f = 0; f < w.n_free; ++f) pose_acc(w.free_index[static_cast<std::size_t>(f)]) = w.rho_free(f);
   }
