@@ -152,4 +152,42 @@ mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::v
   return d;
 }
 
+/// Grid points along a coordinate given without FROM:TO: over the file's range.
+inline constexpr int kDefaultGridPoints = 41;
+
+/// "name=FROM:TO:N", "name=N" or "name" (the file's range, N or 41 points) -> (task index,
+/// values in internal units).
+std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict) {
+  const auto eq = text.find('=');
+  const std::string name = text.substr(0, eq);
+  const int i = m.task_index(name);
+  if (i < 0) {
+    std::vector<std::string> n;
+    for (const auto& t : m.task) n.push_back(t.name);
+    throw InvalidInput(fmt::format("--grid: '{}' is not a task coordinate of {} (task coordinates: {})", name, m.name,
+                                   fmt::join(n, ", ")));
+  }
+  const auto k = static_cast<std::size_t>(i);
+  const std::string spec = eq == std::string::npos ? "" : text.substr(eq + 1);
+  std::vector<double> v;
+  if (spec.find(':') == std::string::npos) {  // over the file's range
+    const auto& t = m.task[k];
+    if (!t.has_range)
+      throw InvalidInput(fmt::format("--grid {}: the machine file gives no range for {}; write --grid {}=FROM:TO:N", name,
+                                     name, name));
+    const double n = spec.empty() ? kDefaultGridPoints : parse_list("--grid " + name + " (points)", spec, 1).front();
+    if (!(n >= 2 && n <= 1e6 && n == std::floor(n)))
+      throw InvalidInput(fmt::format("--grid {}={}: the number of points must be a whole number from 2 to 1000000", name, spec));
+    const double s = task_scale(m, k);
+    for (int j = 0; j < static_cast<int>(n); ++j) v.push_back((t.min + (t.max - t.min) * j / (n - 1)) / s);
+  } else {
+    v = parse_range("--grid " + name, spec);
+  }
+  if (v.size() < 2) throw InvalidInput(fmt::format("--grid {}: a map needs N >= 2", name));
+  for (double& x : v) x *= task_scale(m, k);
+  for (double x : {v.front(), v.back()}) check_range(m, k, x, strict, "--grid");
+  return {i, v};
+}
+
+
 }  // namespace pkm::cli

@@ -50,6 +50,11 @@ mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::v
 /// "beta = 30 deg, gamma = 0 deg, z = 400 mm" for the task values.
 std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task);
 
+/// A map's grid along one task coordinate: "name=FROM:TO:N" (file units), "name=N" or "name" (the
+/// file's range, N or 41 points) -> (task index, values in internal units). The ends are checked
+/// against the file's range (check_range, strict as --strict-ranges).
+std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict);
+
 /// "deg" or "mm" of task coordinate i; the factor from file units to internal units.
 const char* task_unit(const mechanism::Machine& m, std::size_t i);
 double task_scale(const mechanism::Machine& m, std::size_t i);

@@ -1,0 +1,264 @@
+// pkm inertia-map: maps over two task coordinates of the dynamic coupling of a machine with
+// masses: the largest normalised off-diagonal entry of M(x), the extreme eigenvalues of M and the
+// inertia each drive feels (the diagonal of the actuator-space M_q).
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "machine_args.hpp"
+#include "map_budget.hpp"
+#include "pkm/core/interrupt.hpp"
+#include "pkm/core/units.hpp"
+#include "pkm/dynamics/machine.hpp"
+#include "pkm/io/output.hpp"
+#include "pkm/plot/heatmap.hpp"
+
+namespace pkm::cli {
+namespace {
+
+namespace mech = pkm::mechanism;
+namespace dyn = pkm::dynamics;
+
+struct Options {
+  MachineArgs machine;
+  std::vector<std::string> grid;
+  std::string out;
+  bool no_figures = false;
+  bool force = false;
+};
+
+/// Per pose: coupling, eigenvalues (kg), drive inertias (kg or kg m^2), status.
+struct Cell {
+  double coupling = 0, eig_min = 0, eig_max = 0;
+  int coupling_i = 0, coupling_j = 0;
+  PoseStatus status = PoseStatus::ok;
+};
+
+void run(const Options& o) {
+  MachineArgs margs = o.machine;
+  const auto r = resolve_machine(margs);
+  const mech::Machine& m = r.machine;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
+  if (o.grid.size() != 2)
+    throw InvalidInput(fmt::format("--grid: give exactly two, e.g. --grid {}=FROM:TO:N --grid {}=FROM:TO:N (got {})",
+                                   m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b", o.grid.size()));
+  auto [a, av] = parse_grid(m, o.grid[0], margs.strict_ranges);
+  auto [b, bv] = parse_grid(m, o.grid[1], margs.strict_ranges);
+  if (a == b) throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(a)].name));
+  const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+  const std::vector<double> task = task_values(m, margs, {m.task[ia].name, m.task[ib].name});
+  // the same closure per pose as a generic VSI map: its estimate
+  machines::Resolved generic = r;
+  generic.accelerator.reset();
+  VsiMapRequest est;
+  est.machine = &generic;
+  est.outer_values = av;
+  est.inner_values = bv;
+  est.figures = !o.no_figures;
+  check_map_budget(estimate_vsi_maps(est), o.force, "inertia-map");
+  install_interrupt_handlers();
+  io::StagedDir out(o.out);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  const int k = model.k, na = static_cast<int>(model.actuators.size());
+  const std::size_t nr = av.size(), nc = bv.size(), n = nr * nc;
+  std::vector<Cell> cells(n);
+  std::vector<double> drive(n * static_cast<std::size_t>(na), 0.0);  // internal units
+  const double L = mech::machine_size(m);
+  const bool tty = stderr_is_tty();
+  std::atomic<std::size_t> done{0};
+#pragma omp parallel
+  {
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    dyn::Workspace ws;
+    dyn::reset(m, model, d, ws);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+    Eigen::VectorXd scale(k);
+    for (int j = 0; j < k; ++j) scale(j) = m.task[static_cast<std::size_t>(j)].angular ? 1.0 / L : 1.0;
+    std::vector<double> x = task;
+    Eigen::MatrixXd Ms(k, k);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(k);
+#pragma omp for schedule(dynamic, 2)
+    for (long il = 0; il < static_cast<long>(nr); ++il) {
+      if (interrupt_requested()) continue;
+      const auto i = static_cast<std::size_t>(il);
+      x[ia] = av[i];
+      mech::reset_to_home(m, d);
+      for (std::size_t j = 0; j < nc; ++j) {
+        x[ib] = bv[j];
+        Cell& c = cells[i * nc + j];
+        PoseStatus st = mech::close_loops(m, x, d);
+        if (st == PoseStatus::unreachable || st == PoseStatus::singular) {  // again from home
+          mech::reset_to_home(m, d);
+          st = mech::close_loops(m, x, d);
+        }
+        if (st == PoseStatus::ill_conditioned) st = PoseStatus::ok;
+        if (st == PoseStatus::ok) {
+          d.status = PoseStatus::ok;
+          st = dyn::task_terms(m, model, d, zero.data(), zero.data(), Vec6::Zero(), ws);
+        }
+        c.status = st;
+        if (st != PoseStatus::ok) {
+          mech::reset_to_home(m, d);
+          continue;
+        }
+        const Eigen::MatrixXd& M = ws.terms.M;
+        for (int p = 0; p < k; ++p)
+          for (int q = 0; q < k; ++q)
+            if (p != q) {
+              const double v = std::abs(M(p, q)) / std::sqrt(M(p, p) * M(q, q));
+              if (v > c.coupling) {
+                c.coupling = v;
+                c.coupling_i = p;
+                c.coupling_j = q;
+              }
+            }
+        Ms = scale.asDiagonal() * M * scale.asDiagonal();
+        es.compute(Ms, Eigen::EigenvaluesOnly);
+        c.eig_min = es.eigenvalues()(0);
+        c.eig_max = es.eigenvalues()(k - 1);
+        const dyn::ActuatorSpace as = dyn::actuator_space(model, ws);
+        for (int q = 0; q < na; ++q) drive[(i * nc + j) * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] = as.M(q, q);
+      }
+      const std::size_t dn = ++done;
+      if (tty && (dn % 4 == 0 || dn == nr)) {
+#pragma omp critical(pkm_progress)
+        fmt::print(stderr, "\rinertia-map [{:<40}] {:3d}%", std::string(40 * dn / nr, '#'), static_cast<int>(100 * dn / nr));
+      }
+    }
+  }
+  if (tty) fmt::print(stderr, "\n");
+  throw_if_interrupted();
+
+  // CSV: grid columns, coupling, eigenvalues, drive inertias, status
+  const double sa = task_scale(m, ia), sb = task_scale(m, ib);
+  auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
+  auto drive_scale = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? units::kg_m2 : units::kg; };
+  std::string csv = fmt::format("{}_{},{}_{},coupling,M_min_kg,M_max_kg", m.task[ia].name, task_unit(m, ia), m.task[ib].name,
+                                task_unit(m, ib));
+  for (int q = 0; q < na; ++q) csv += fmt::format(",{}_inertia_{}", model.actuators[static_cast<std::size_t>(q)].name, drive_unit(q));
+  csv += ",status\n";
+  std::size_t n_ok = 0;
+  double cmax = -1, cmin = 2;
+  std::size_t at_max = 0;
+  for (std::size_t i = 0; i < nr; ++i)
+    for (std::size_t j = 0; j < nc; ++j) {
+      const std::size_t p = i * nc + j;
+      const Cell& c = cells[p];
+      fmt::format_to(std::back_inserter(csv), "{:.10g},{:.10g}", av[i] / sa, bv[j] / sb);
+      if (c.status == PoseStatus::ok) {
+        ++n_ok;
+        if (c.coupling > cmax) {
+          cmax = c.coupling;
+          at_max = p;
+        }
+        cmin = std::min(cmin, c.coupling);
+        fmt::format_to(std::back_inserter(csv), ",{:.6g},{:.6g},{:.6g}", c.coupling, c.eig_min / units::kg, c.eig_max / units::kg);
+        for (int q = 0; q < na; ++q)
+          fmt::format_to(std::back_inserter(csv), ",{:.6g}", drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q));
+      } else {
+        csv += ",,,";
+        for (int q = 0; q < na; ++q) csv += ",";
+      }
+      fmt::format_to(std::back_inserter(csv), ",{}\n", to_string(c.status));
+    }
+  out.write("inertia.csv", csv);
+
+  if (!o.no_figures) {
+    plot::HeatmapStyle st;
+    st.x_label = fmt::format("{} ({})", m.task[ia].name, task_unit(m, ia));
+    st.y_label = fmt::format("{} ({})", m.task[ib].name, task_unit(m, ib));
+    st.log_scale = false;
+    auto panel = [&](const std::string& title, auto value_of) {
+      plot::HeatmapPanel p;
+      p.title = title;
+      for (double v : av) p.x.push_back(v / sa);
+      for (double v : bv) p.y.push_back(v / sb);
+      for (std::size_t q = 0; q < n; ++q) {
+        p.value.push_back(cells[q].status == PoseStatus::ok ? value_of(q) : std::nan(""));
+        p.status.push_back(static_cast<std::uint8_t>(cells[q].status));
+      }
+      return p;
+    };
+    std::string fixed;
+    for (std::size_t t = 0; t < m.task.size(); ++t)
+      if (t != ia && t != ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
+    st.value_label = "largest normalised coupling |M_ij|/sqrt(M_ii M_jj)";
+    plot::heatmaps(out.path("coupling.png").string(), {panel(m.name + fixed, [&](std::size_t q) { return cells[q].coupling; })}, st);
+    // the drives of the first actuator's kind, side by side on one scale
+    std::vector<plot::HeatmapPanel> panels;
+    const bool angular = model.actuators.front().angular;
+    for (int q = 0; q < na; ++q) {
+      if (model.actuators[static_cast<std::size_t>(q)].angular != angular) continue;
+      panels.push_back(panel(model.actuators[static_cast<std::size_t>(q)].name, [&](std::size_t c) {
+        return drive[c * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q);
+      }));
+    }
+    st.value_label = angular ? "inertia felt by the drive (kg m^2)" : "mass felt by the drive (kg)";
+    plot::heatmaps(out.path("drive_inertia.png").string(), panels, st);
+  }
+  out.commit();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("inertia map of {} ({}) over {} x {}, {} x {} poses{}:\n", m.name, r.origin, m.task[ia].name, m.task[ib].name,
+             nr, nc, [&] {
+               std::string f;
+               for (std::size_t t = 0; t < m.task.size(); ++t)
+                 if (t != ia && t != ib) f += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
+               return f;
+             }());
+  if (n_ok == 0) {
+    fmt::print("  no ok pose (statuses in inertia.csv)\n");
+  } else {
+    const Cell& c = cells[at_max];
+    fmt::print("  largest normalised coupling {:.4g} (between {} and {}) at {} = {:g} {}, {} = {:g} {}; smallest {:.4g}\n", cmax,
+               m.task[static_cast<std::size_t>(c.coupling_i)].name, m.task[static_cast<std::size_t>(c.coupling_j)].name,
+               m.task[ia].name, av[at_max / nc] / sa, task_unit(m, ia), m.task[ib].name, bv[at_max % nc] / sb,
+               task_unit(m, ib), cmin);
+    for (int q = 0; q < na; ++q) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (std::size_t p = 0; p < n; ++p)
+        if (cells[p].status == PoseStatus::ok) {
+          lo = std::min(lo, drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)]);
+          hi = std::max(hi, drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)]);
+        }
+      fmt::print("  {:<10} felt inertia {:.4g} .. {:.4g} {}\n", model.actuators[static_cast<std::size_t>(q)].name,
+                 lo / drive_scale(q), hi / drive_scale(q), drive_unit(q) == std::string("kg") ? "kg" : "kg m^2");
+    }
+    fmt::print("  {} of {} poses ok\n", n_ok, n);
+  }
+  fmt::print("wrote {} in {:.3f} s\n", o.out, secs);
+}
+
+const Command reg([](CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  auto* sub = app.add_subcommand(
+      "inertia-map",
+      "Maps of the dynamic coupling of a machine with masses over two task coordinates: the largest normalised "
+      "coupling of M(x), its extreme eigenvalues and the inertia each drive feels");
+  add_machine_flags(sub, opt->machine, "", false);
+  sub->add_option("--grid", opt->grid,
+                  "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates; NAME=N or NAME alone: over the "
+                  "file's range of NAME, N (default 41) points")
+      ->required();
+  sub->add_option("--pose", opt->machine.pose, "the other task coordinates: name=value,... (mm and deg)");
+  sub->add_flag("--strict-ranges", opt->machine.strict_ranges,
+                "a --pose value or grid end outside the machine file's ranges is an error (exit 3), not a warning");
+  sub->add_option("--out", opt->out,
+                  "output folder: inertia.csv (grid columns; coupling; M_min_kg, M_max_kg: the extreme eigenvalues of M "
+                  "with angular coordinates per machine size; <actuator>_inertia_kg or _kg_m2: the diagonal of the "
+                  "actuator-space M_q; status), coupling.png, drive_inertia.png")
+      ->required();
+  sub->add_flag("--no-figures", opt->no_figures, "CSV only");
+  sub->add_flag("--force", opt->force, "run a grid estimated to take more than an hour");
+  sub->callback([opt] { run(*opt); });
+});
+
+}  // namespace
+}  // namespace pkm::cli
