@@ -21,6 +21,27 @@
 #   depth 50..600 mm (a 550 mm stroke), R joints +-30 deg, S joints a 60 deg cone about the leg
 #   at home. Over the ranges the sliders move 103..533 mm, the R joints -7.6..2.5 deg and the S
 #   joints at most 49 deg; a pose that needs more is status `limit`.
+# Masses (dynamics; this file's assumption for a head of these dimensions: values of their class,
+# not data of the commercial head; every one is a parameter, `--set` to change it):
+# - slider (the body on P_i; guide carriages, screw nut, R-joint bearings and fork): slider_m =
+#   15 kg, a point mass at the R centre (it only translates along its guide, so its inertia and
+#   its COM's place across the guide do not enter the efforts).
+# - leg (the body on R_i): the file's 80 x 10 mm steel tube, 17.3 kg/m over L = 500 mm = 8.6 kg,
+#   with its fork eye and S housing: link_m = 10 kg, COM at the middle of R_i S_i, inertia of that
+#   tube (3 (ro^2 + ri^2) + L^2) m/12 across = 0.215 kg m^2, (ro^2 + ri^2) m/2 along = 0.0125,
+#   turned into B's axes with the leg's unit axis at home n_i = (nr u_i, nz) (nr = (rp - rb)/L,
+#   nz = h/L): I = It (1 - n n^T) + Ia n n^T, file products Ixy = +(It - Ia) nx ny.
+# - platform with the motor spindle (spindle carrier): plat_m = 80 kg (the 50-150 kg class),
+#   COM on the axis plat_com = 100 mm below the S plane toward the tool, inertia of a solid
+#   cylinder of radius 200 mm and length 400 mm (1.87, 1.87, 1.6 kg m^2).
+# - drives: a ball screw per guide is assumed (the sources do not give the Z3's drives); the
+#   rotating parts reflected to the slider, drive_m = (J_rotor + J_screw) (2 pi/lead)^2 with
+#   J_rotor = 5e-4 kg m^2 (2 kW AC servo class), J_screw = 5.7e-4 kg m^2 (steel 32 x 700 mm),
+#   lead 20 mm: 105 kg per slider.
+# - Check (pkm inverse-dynamics at rest, and by hand): the guides are parallel to gravity and a
+#   P joint passes every force but the one along it, so at any pose the three drive forces sum
+#   to minus the whole weight, (3 (15 + 10) + 80) kg x 9.81 = 1520.55 N: -506.85 N each at home
+#   (negative: the drives hold the head up against +z).
 format: pkm-machine/1
 name: 3-PRS head
 description: >-
@@ -31,8 +52,8 @@ source: >-
   Architecture: the Sprint Z3 head of DS Technologie as described in Nigatu et al., "The stiffness
   of 3-PRS PM across parasitic and orientational workspace", arXiv:2405.08418 (2024), and Li, Xu,
   "Kinematic analysis of a 3-PRS parallel manipulator", Robotics and Computer-Integrated
-  Manufacturing 23(4), 2007. Dimensions and sections are this file's assumption (see the comment
-  at the top of this file), not data of the commercial head.
+  Manufacturing 23(4), 2007. Dimensions, sections and masses are this file's assumption (see the
+  comment at the top of this file), not data of the commercial head.
 parameters:
   rb: 300          # mm, radius of the guides (R-joint centres)
   rp: 200          # mm, radius of the S-joint centres on the platform
@@ -47,6 +68,29 @@ parameters:
   z0: "s0 + h"                   # mm, home depth of the platform centre
   c2: "cos(120*deg)"
   s2: "sin(120*deg)"
+  # ---- masses (dynamics; this file's assumption, see the header) ----
+  slider_m: 15     # kg, each slider: guide carriages, screw nut, R-joint bearings and fork (on P)
+  link_m: 10       # kg, each leg: the 80 x 10 mm tube over L (8.6 kg) with its two joint ends (on R)
+  link_ro: 40      # mm, outer radius of the leg tube (leg_d/2; for the inertia)
+  link_ri: 30      # mm, its inner radius (leg_d/2 - leg_t)
+  plat_m: 80       # kg, platform with the motor spindle (spindle carrier)
+  plat_r: 200      # mm, radius of the platform-spindle cylinder (rp; for the inertia)
+  plat_h: 400      # mm, its length along the spindle axis
+  plat_com: 100    # mm, COM below the plane of the S centres (toward the tool), on the axis
+  drive_J: 5.0e-4  # kg m^2, motor rotor (2 kW AC servo class)
+  screw_d: 32      # mm, ball screw diameter (spins with the rotor)
+  screw_len: 700   # mm, its length (the 550 mm stroke and its bearings)
+  lead: 20         # mm per revolution
+  # ---- derived masses (kg) and inertias (kg m^2, about the COM) ----
+  screw_J: "pi/32*7850*(screw_d*1e-3)^4*(screw_len*1e-3)"   # kg m^2, steel screw
+  drive_m: "(drive_J + screw_J)*(2*pi/(lead*1e-3))^2"       # kg, rotor + screw reflected to the slider
+  nr: "(rp - rb)/L"              # radial part of a leg's unit axis n_i (R to S) at home
+  nz: "h/L"                      # its vertical part
+  link_It: "link_m*(3*(link_ro^2 + link_ri^2) + L^2)/12*1e-6"   # tube, across
+  link_Ia: "link_m*(link_ro^2 + link_ri^2)/2*1e-6"              # tube, along
+  link_dI: "link_It - link_Ia"   # I = It 1 - dI n n^T; file products Ixy = +dI nx ny
+  plat_Ixx: "plat_m*(3*plat_r^2 + plat_h^2)/12*1e-6"
+  plat_Izz: "plat_m*plat_r^2/2*1e-6"
 pose:
   rotation: [[a, x], [b, y], [c, z]]   # R = R_x(a) R_y(b) R_z(c)
   task: [z, a, b]
@@ -55,23 +99,34 @@ home: {x: 0, y: 0, z: z0, a: 0, b: 0, c: 0}
 limbs:
   - name: leg1
     joints:
-      - {name: P1, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
-      - {name: R1, type: R, limits: [-30, 30], at: [rb, 0, s0], axis: [0, 1, 0]}
+      - {name: P1, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600], drive: {inertia: drive_m},
+         body: {mass: slider_m, com: [rb, 0, s0]}}
+      - {name: R1, type: R, limits: [-30, 30], at: [rb, 0, s0], axis: [0, 1, 0],
+         body: {mass: link_m, com: ["(rb + rp)/2", 0, "s0 + h/2"],
+                inertia: ["link_It - link_dI*nr^2", link_It, "link_It - link_dI*nz^2", 0, "link_dI*nr*nz", 0]}}
       - {name: S1, type: S, limits: {axis: ["rp - rb", 0, h], cone: 60}, at: [rp, 0, z0]}
     segments:
       - {from: R1, to: S1, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg2
     joints:
-      - {name: P2, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
-      - {name: R2, type: R, limits: [-30, 30], at: ["rb*c2", "rb*s2", s0], axis: ["-s2", c2, 0]}
+      - {name: P2, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600], drive: {inertia: drive_m},
+         body: {mass: slider_m, com: ["rb*c2", "rb*s2", s0]}}
+      - {name: R2, type: R, limits: [-30, 30], at: ["rb*c2", "rb*s2", s0], axis: ["-s2", c2, 0],
+         body: {mass: link_m, com: ["(rb + rp)/2*c2", "(rb + rp)/2*s2", "s0 + h/2"],
+                inertia: ["link_It - link_dI*(nr*c2)^2", "link_It - link_dI*(nr*s2)^2", "link_It - link_dI*nz^2", "link_dI*nr^2*c2*s2", "link_dI*nr*c2*nz", "link_dI*nr*s2*nz"]}}
       - {name: S2, type: S, limits: {axis: ["(rp - rb)*c2", "(rp - rb)*s2", h], cone: 60}, at: ["rp*c2", "rp*s2", z0]}
     segments:
       - {from: R2, to: S2, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
   - name: leg3
     joints:
-      - {name: P3, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600]}
-      - {name: R3, type: R, limits: [-30, 30], at: ["rb*c2", "-rb*s2", s0], axis: [s2, c2, 0]}
+      - {name: P3, type: P, axis: [0, 0, 1], actuated: true, offset: s0, limits: [50, 600], drive: {inertia: drive_m},
+         body: {mass: slider_m, com: ["rb*c2", "-rb*s2", s0]}}
+      - {name: R3, type: R, limits: [-30, 30], at: ["rb*c2", "-rb*s2", s0], axis: [s2, c2, 0],
+         body: {mass: link_m, com: ["(rb + rp)/2*c2", "-(rb + rp)/2*s2", "s0 + h/2"],
+                inertia: ["link_It - link_dI*(nr*c2)^2", "link_It - link_dI*(nr*s2)^2", "link_It - link_dI*nz^2", "-link_dI*nr^2*c2*s2", "link_dI*nr*c2*nz", "-link_dI*nr*s2*nz"]}}
       - {name: S3, type: S, limits: {axis: ["(rp - rb)*c2", "-(rp - rb)*s2", h], cone: 60}, at: ["rp*c2", "-rp*s2", z0]}
     segments:
       - {from: R3, to: S3, section: {d: leg_d, t: leg_t}, material: {E: E, G: G}}
+platform:
+  body: {mass: plat_m, com: [0, 0, "z0 + plat_com"], inertia: [plat_Ixx, plat_Ixx, plat_Izz, 0, 0, 0]}
 gravity: [0, 0, 9.81]   # z points down
