@@ -216,12 +216,13 @@ void run(const Options& o) {
         dyn::actuator_values(model, pd, q);
         double* o6 = &out_values[si * static_cast<std::size_t>(6 * k)];
         for (int a = 0; a < k; ++a) {
-          o6[a] = q(a);
-          o6[k + a] = e.total(a);
-          o6[2 * k + a] = e.gravity(a);
-          o6[3 * k + a] = e.inertial(a);
-          o6[4 * k + a] = e.velocity(a);
-          o6[5 * k + a] = e.tool(a);
+          // + 0.0: a negative zero (a part that vanishes) is printed as 0
+          o6[a] = q(a) + 0.0;
+          o6[k + a] = e.total(a) + 0.0;
+          o6[2 * k + a] = e.gravity(a) + 0.0;
+          o6[3 * k + a] = e.inertial(a) + 0.0;
+          o6[4 * k + a] = e.velocity(a) + 0.0;
+          o6[5 * k + a] = e.tool(a) + 0.0;
         }
         if (!std::all_of(o6, o6 + 6 * k, [](double v) { return std::isfinite(v); })) {
           res[si].status = PoseStatus::singular;
