@@ -220,6 +220,9 @@ PoseStatus task_terms(const Machine& m, const MachineModel& model, const PoseDat
     if (b >= 0) add_body(model.bodies[static_cast<std::size_t>(b)], last, twist, acc, model.gravity, ws);
   }
   ws.T_last = ws.T;
+  ws.tool_R = last.R;
+  ws.tool_twist = twist;
+  ws.tool_acc_bias = acc;
 
   // drives and the actuator rates
   t.Ja.setZero();
@@ -240,6 +243,7 @@ PoseStatus task_terms(const Machine& m, const MachineModel& model, const PoseDat
 
   // the tool: at the tip of the head, or at o
   const Vec3 tip = m.head.present() ? last(m.head.tool) : Vec3(d.p + d.R * m.point);
+  ws.tool_tip = tip;
   for (int j = 0; j < k; ++j) {
     const Vec6 Tj = ws.T_last.col(j);
     t.J_tool.col(j) << Tj.head<3>() + Tj.tail<3>().cross(tip), Tj.tail<3>();

@@ -43,17 +43,17 @@ check "PNG signature" bash -c "head -c 8 '$TMP/nominal/efforts.png' | od -An -c 
 check "no staging folder left" bash -c "! ls -A '$TMP' | grep -q pkm-tmp"
 
 # --- bad input: exit 2, nothing written ---
-expect_exit 2 "unknown case" -- machining --case slow --out "$TMP/bad1"
+expect_exit 2 "unknown case" -- machining --machine 3ptt-2r --case slow --out "$TMP/bad1"
 check "unknown case leaves no output" test ! -e "$TMP/bad1"
 expect_exit 2 "unknown machine" -- machining --machine 9ptt --case nominal --out "$TMP/bad2"
 check "unknown machine leaves no output" test ! -e "$TMP/bad2"
 expect_exit 2 "missing machine file" -- machining --machine "$TMP/none.yaml" --case nominal --out "$TMP/bad3"
 check "missing machine file leaves no output" test ! -e "$TMP/bad3"
-expect_exit 2 "ripple out of range" -- machining --case nominal --ripple 1.5 --out "$TMP/bad4"
+expect_exit 2 "ripple out of range" -- machining --machine 3ptt-2r --case nominal --ripple 1.5 --out "$TMP/bad4"
 check "bad ripple leaves no output" test ! -e "$TMP/bad4"
-expect_exit 2 "missing --out" -- machining --case nominal
+expect_exit 2 "missing --out" -- machining --machine 3ptt-2r --case nominal
 touch "$TMP/afile"
-expect_exit 2 "--out is a file" -- machining --case nominal --out "$TMP/afile"
+expect_exit 2 "--out is a file" -- machining --machine 3ptt-2r --case nominal --out "$TMP/afile"
 check "no staging folder left after errors" bash -c "! ls -A '$TMP' | grep -q pkm-tmp"
 
 # --- machine files ---

@@ -11,6 +11,7 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/machining/any_machine.hpp"
 #include "pkm/machining/simulation.hpp"
 #include "ptt3_2r/trajectory.hpp"
 
@@ -444,4 +445,39 @@ TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongTheMachiningCasesAn
     compare(ptt::Vec5(x[0], x[1], x[2], x[3], x[4]), xd, xdd, Vec3(30, -20, 50), d);
   }
   std::printf("worst relative difference (efforts, parts, M_q, C_q q_dot, G_q): %.3g\n", worst);
+}
+
+TEST(AnyMachineMachining, Format1Ptt3FollowsTheBenchmarkAsTheDedicatedModelDoes) {
+  // The generic tool-pose inverse (Newton on tip and direction) and dynamics on machines/3ptt-2r.yaml
+  // against the dedicated simulation (explicit head angles, dedicated dynamics): task states and
+  // efforts along the three cases.
+  const auto res = machines::resolve("3ptt-2r");
+  double worst_x = 0, worst_tau = 0, worst_res = 0;
+  for (const auto& name : machining::case_names()) {
+    const auto mc = machining::named_case(name);
+    const auto ref = machining::simulate(*res.ptt3_2r, mc);
+    const auto any = machining::simulate_any(res.machine, mc, Vec3::Zero(), true);
+    ASSERT_EQ(ref.size(), any.size());
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      // near the 2R head's singularity (A -> 0 with A moving) the tool fixes C only weakly: the
+      // dedicated law's C and the Newton solution part there; compared where |A| > 0.02 rad or A
+      // stays 0 (3axis)
+      if (!(std::abs(ref[i].x(4)) > 0.02 || name == "3axis")) continue;
+      ++compared;
+      Eigen::VectorXd x(5);
+      for (int c = 0; c < 5; ++c) x(c) = any[i].x[static_cast<std::size_t>(c)];
+      const Eigen::VectorXd xr = ref[i].x;
+      worst_x = std::max(worst_x, (x - xr).cwiseAbs().maxCoeff());
+      const Eigen::VectorXd tr = ref[i].tau.total;
+      worst_tau = std::max(worst_tau, rel(any[i].tau.total, tr));
+      worst_res = std::max(worst_res, std::abs(any[i].power_residual - ref[i].power_residual) /
+                                          std::max(1.0, std::abs(ref[i].power_actuators)));
+    }
+    EXPECT_GT(compared, ref.size() / 2) << name;
+  }
+  std::printf("worst: task state %.3g (mm or rad), efforts %.3g relative, power residual %.3g\n", worst_x, worst_tau, worst_res);
+  // Newton stops at 1e-10 of the machine size (0.08 um here): measured 2.0e-8 mm/rad, 2.3e-9
+  EXPECT_LT(worst_x, 5e-8);
+  EXPECT_LT(worst_tau, 5e-9);
 }

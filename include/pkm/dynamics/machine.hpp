@@ -93,6 +93,11 @@ struct Workspace {
   Eigen::MatrixXd Ja_scaled;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd row_scale, col_scale;
+  // the tool link (the last head link, or the platform) at the last task_terms()
+  Vec3 tool_tip = Vec3::Zero();       ///< tool tip (at o without a head), mm, B
+  Mat3 tool_R = Mat3::Identity();     ///< rotation of the tool link from home
+  Vec6 tool_twist = Vec6::Zero();     ///< its twist about O at x_dot
+  Vec6 tool_acc_bias = Vec6::Zero();  ///< its spatial acceleration at x_ddot = 0
 };
 void reset(const mechanism::Machine& m, const MachineModel& model, const mechanism::PoseData& d, Workspace& ws);
 
