@@ -45,6 +45,7 @@ void run(const Options& o) {
   const auto r = resolve_machine(margs);
   const mech::Machine& m = r.machine;
   const dyn::MachineModel model = dyn::dynamics_model(m);
+  warn_gravity(m);
   if (o.grid.size() != 2)
     throw InvalidInput(fmt::format("--grid: give exactly two, e.g. --grid {}=FROM:TO:N --grid {}=FROM:TO:N (got {})",
                                    m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b", o.grid.size()));
@@ -111,8 +112,7 @@ void run(const Options& o) {
         }
         const Eigen::MatrixXd& M = ws.terms.M;
         for (int p = 0; p < k; ++p)
-          for (int q = 0; q < k; ++q)
-            if (p != q) {
+          for (int q = p + 1; q < k; ++q) {
               const double v = std::abs(M(p, q)) / std::sqrt(M(p, p) * M(q, q));
               if (v > c.coupling) {
                 c.coupling = v;
@@ -137,6 +137,17 @@ void run(const Options& o) {
   if (tty) fmt::print(stderr, "\n");
   throw_if_interrupted();
 
+  for (std::size_t p = 0; p < n; ++p) {
+    const Cell& c = cells[p];
+    if (c.status != PoseStatus::ok) continue;
+    bool finite = std::isfinite(c.coupling) && std::isfinite(c.eig_min) && std::isfinite(c.eig_max);
+    for (int q = 0; q < na; ++q) finite = finite && std::isfinite(drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)]);
+    if (!finite)
+      throw InvalidInput(fmt::format("inertia-map: the mass matrix of {} overflows (not finite numbers) at {} = {:g} {}, {} = {:g} {}: "
+                                     "the masses or drive inertias are far too large",
+                                     m.name, m.task[ia].name, av[p / nc] / task_scale(m, ia), task_unit(m, ia), m.task[ib].name,
+                                     bv[p % nc] / task_scale(m, ib), task_unit(m, ib)));
+  }
   // CSV: grid columns, coupling, eigenvalues, drive inertias, status
   const double sa = task_scale(m, ia), sb = task_scale(m, ib);
   auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
@@ -213,8 +224,12 @@ void run(const Options& o) {
                  if (t != ia && t != ib) f += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
                return f;
              }());
+  std::size_t counts[5] = {0, 0, 0, 0, 0};
+  for (const auto& c : cells) ++counts[static_cast<int>(c.status)];
+  const std::string statuses = fmt::format("{} unreachable, {} singular, {} limit", counts[static_cast<int>(PoseStatus::unreachable)],
+                                           counts[static_cast<int>(PoseStatus::singular)], counts[static_cast<int>(PoseStatus::limit)]);
   if (n_ok == 0) {
-    fmt::print("  no ok pose (statuses in inertia.csv)\n");
+    fmt::print("  no ok pose: {} (of {})\n", statuses, n);
   } else {
     const Cell& c = cells[at_max];
     fmt::print("  largest normalised coupling {:.4g} (between {} and {}) at {} = {:g} {}, {} = {:g} {}; smallest {:.4g}\n", cmax,
@@ -231,7 +246,7 @@ void run(const Options& o) {
       fmt::print("  {:<10} felt inertia {:.4g} .. {:.4g} {}\n", model.actuators[static_cast<std::size_t>(q)].name,
                  lo / drive_scale(q), hi / drive_scale(q), drive_unit(q) == std::string("kg") ? "kg" : "kg m^2");
     }
-    fmt::print("  {} of {} poses ok\n", n_ok, n);
+    fmt::print("  {} of {} poses ok; {}\n", n_ok, n, statuses);
   }
   fmt::print("wrote {} in {:.3f} s\n", o.out, secs);
 }

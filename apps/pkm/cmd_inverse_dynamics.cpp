@@ -136,6 +136,7 @@ void run(const Options& o) {
   const auto resolved = resolve_machine(o.machine);
   const mech::Machine& m = resolved.machine;
   const dyn::MachineModel model = dyn::dynamics_model(m);
+  warn_gravity(m);
   install_interrupt_handlers();
   TableReader table(o.states, "--states");
   std::string compact = table.header();
@@ -154,9 +155,13 @@ void run(const Options& o) {
   std::vector<double> out_values;  // per state: actuator values (k), total, gravity, inertial, velocity, tool (5k)
   std::string text;
   std::optional<io::AtomicFile> out;  // opened with the first good chunk: a bad file writes nothing
-  double t_prev = 0;
+  double t_prev = 0, t_first = 0;
   bool have_prev = false;
   int prev_line = 0;
+  // states outside the file's ranges: a warning per coordinate at the end (as --pose warns)
+  std::vector<std::size_t> outside(static_cast<std::size_t>(k), 0);
+  std::vector<int> first_outside(static_cast<std::size_t>(k), 0);
+  Eigen::VectorXd eff_lo = Eigen::VectorXd::Constant(k, INFINITY), eff_hi = Eigen::VectorXd::Constant(k, -INFINITY);
   while (table.next(values, lines, kChunkRows)) {
     const auto n = static_cast<long>(lines.size());
     // time must increase (a states file is a trajectory)
@@ -165,9 +170,20 @@ void run(const Options& o) {
       if (have_prev && !(t > t_prev))
         throw InvalidInput(fmt::format("{}:{}: column {} (t): time {} s does not increase (line {} has {} s)", o.states,
                                        lines[static_cast<std::size_t>(i)], lay.t + 1, t, prev_line, t_prev));
+      if (!have_prev) t_first = t;
       t_prev = t;
       prev_line = lines[static_cast<std::size_t>(i)];
       have_prev = true;
+      for (int c = 0; c < k; ++c) {
+        const auto& tc = m.task[static_cast<std::size_t>(c)];
+        if (!tc.has_range) continue;
+        const double v = values[static_cast<std::size_t>(i) * ncol + static_cast<std::size_t>(lay.x[static_cast<std::size_t>(c)])] *
+                         lay.scale[static_cast<std::size_t>(c)];
+        const double tol = 1e-9 * std::max(1.0, std::abs(tc.max - tc.min));
+        if (v < tc.min - tol || v > tc.max + tol) {
+          if (outside[static_cast<std::size_t>(c)]++ == 0) first_outside[static_cast<std::size_t>(c)] = lines[static_cast<std::size_t>(i)];
+        }
+      }
     }
     res.assign(lines.size(), Result{});
     out_values.assign(lines.size() * static_cast<std::size_t>(6 * k), 0.0);
@@ -225,8 +241,8 @@ void run(const Options& o) {
           o6[5 * k + a] = e.tool(a) + 0.0;
         }
         if (!std::all_of(o6, o6 + 6 * k, [](double v) { return std::isfinite(v); })) {
-          res[si].status = PoseStatus::singular;
-          res[si].message = "the efforts overflow (not finite)";
+          res[si].status = PoseStatus::ok;  // reported as invalid input below
+          res[si].message = "overflow";
         }
       }
     }
@@ -235,6 +251,13 @@ void run(const Options& o) {
     if (!out) text = out_header(m, model, lay.legacy) + "\n";
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const double t = values[i * ncol + static_cast<std::size_t>(lay.t)];
+      if (res[i].status == PoseStatus::ok && res[i].message == "overflow") {
+        InvalidInput err(fmt::format("{}:{}: state at t = {} s: the efforts overflow (not finite numbers): the rates, "
+                                     "accelerations, wrench or masses are far too large",
+                                     o.states, lines[i], t));
+        while (table.next(values, lines, kChunkRows)) throw_if_interrupted();
+        throw err;
+      }
       if (res[i].status != PoseStatus::ok) {
         // a malformed line later in the file is still reported first (exit 2): read the rest first
         PoseError err(res[i].status, fmt::format("{}:{}: state at t = {} s: {}", o.states, lines[i], t, res[i].message));
@@ -242,6 +265,10 @@ void run(const Options& o) {
         throw err;
       }
       const double* o6 = &out_values[i * static_cast<std::size_t>(6 * k)];
+      for (int a = 0; a < k; ++a) {
+        eff_lo(a) = std::min(eff_lo(a), o6[k + a]);
+        eff_hi(a) = std::max(eff_hi(a), o6[k + a]);
+      }
       fmt::format_to(std::back_inserter(text), "{:.10g}", t);
       auto effort_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::N_m : 1.0; };
       auto value_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::deg : 1.0; };
@@ -261,6 +288,21 @@ void run(const Options& o) {
   }
   if (table.count() == 0) throw InvalidInput(fmt::format("{}: no states after the header", o.states));
   out->commit();
+  for (int c = 0; c < k; ++c)
+    if (outside[static_cast<std::size_t>(c)] > 0) {
+      const auto& tc = m.task[static_cast<std::size_t>(c)];
+      const double s = task_scale(m, static_cast<std::size_t>(c));
+      fmt::print(stderr, "pkm: warning: {}: {} state{} with {} outside the machine file's range [{:g}, {:g}] {} (first at line {})\n",
+                 o.states, outside[static_cast<std::size_t>(c)], outside[static_cast<std::size_t>(c)] > 1 ? "s" : "", tc.name,
+                 tc.min / s, tc.max / s, task_unit(m, static_cast<std::size_t>(c)), first_outside[static_cast<std::size_t>(c)]);
+    }
+  fmt::print("inverse dynamics of {} ({}): {} states, t = {:g} .. {:g} s; wrote {}\n", m.name, resolved.origin, table.count(),
+             t_first, t_prev, o.out);
+  for (int a = 0; a < k; ++a) {
+    const auto& A = model.actuators[static_cast<std::size_t>(a)];
+    const double u = A.angular ? units::N_m : 1.0;
+    fmt::print("  {:<10} effort {:.4g} .. {:.4g} {}\n", A.name, eff_lo(a) / u + 0.0, eff_hi(a) / u + 0.0, A.angular ? "N m" : "N");
+  }
 }
 
 const Command reg([](CLI::App& app) {

@@ -83,6 +83,35 @@ void report_limits(const mechanism::Machine& m) {
   if (outside) fmt::print(stderr, "pkm: warning (limit): {}: a joint is outside its limits at home\n", m.name);
 }
 
+/// The bodies and drives the dynamics commands will use (or that there are none).
+void report_masses(const mechanism::Machine& m) {
+  int bodies = 0, drives = 0;
+  double mass = 0;
+  auto count = [&](const std::optional<mechanism::Body>& b) {
+    if (b && (b->mass > 0 || !b->inertia.isZero(0.0))) {
+      ++bodies;
+      mass += b->mass;
+    }
+  };
+  for (const auto& l : m.limbs)
+    for (const auto& J : l.joints) {
+      count(J.body);
+      drives += J.drive_inertia > 0;
+    }
+  count(m.platform_body);
+  for (const auto& J : m.head.joints) {
+    count(J.body);
+    drives += J.drive_inertia > 0;
+  }
+  if (bodies == 0) {
+    fmt::print("masses: none (no dynamics: inverse-dynamics, inertia-map and machining need `body` keys)\n");
+    return;
+  }
+  const Vec3 g = m.gravity / units::m;
+  fmt::print("masses: {} bodies, {:.6g} kg in all; {} drive inertia{}; gravity [{:g}, {:g}, {:g}] m/s^2\n", bodies,
+             mass / units::kg, drives, drives == 1 ? "" : "s", g.x(), g.y(), g.z());
+}
+
 void run(const Options& o) {
   const auto r = resolve_machine(o.machine);
   const auto& m = r.machine;
@@ -159,6 +188,7 @@ void run(const Options& o) {
     for (const auto& J : m.head.joints) h.push_back(fmt::format("{} {}", mechanism::to_string(J.type), J.name));
     fmt::print("head: {}; tool tip at home {} mm\n", fmt::join(h, " - "), vec_text(m.head.tool));
   }
+  report_masses(m);
   report_limits(m);
   std::optional<stiffness::Result> res_home;
   if (singular.empty()) {

@@ -36,6 +36,7 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
   const auto& m = r.machine;
   const Vec3 origin = o.origin.empty() ? Vec3::Zero() : Vec3(parse_list("--origin", o.origin, 3).data());
   const dynamics::MachineModel model = dynamics::dynamics_model(m);
+  warn_gravity(m);
   const bool tty = stderr_is_tty();
   std::function<void(double)> cb;
   if (tty) cb = [](double f) { fmt::print(stderr, "\rmachining [{:<40}] {:3d}%", std::string(static_cast<std::size_t>(40 * f), '#'), static_cast<int>(100 * f)); };

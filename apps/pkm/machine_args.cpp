@@ -190,4 +190,10 @@ std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, cons
 }
 
 
+void warn_gravity(const mechanism::Machine& m) {
+  const double g = m.gravity.norm() / units::m;  // m/s^2
+  if (g != 0 && (g < 0.1 || g > 100))
+    fmt::print(stderr, "pkm: warning: {}: gravity |g| = {:g} m/s^2 (the file's unit is m/s^2: Earth's is 9.81)\n", m.name, g);
+}
+
 }  // namespace pkm::cli

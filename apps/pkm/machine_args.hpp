@@ -55,6 +55,10 @@ std::string describe_task(const mechanism::Machine& m, const std::vector<double>
 /// against the file's range (check_range, strict as --strict-ranges).
 std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict);
 
+/// A warning on stderr when the file's gravity is not of the size of a planet's (0.1 .. 100 m/s^2,
+/// or zero): a gravity written in mm/s^2 would make every weight 1000 times too large.
+void warn_gravity(const mechanism::Machine& m);
+
 /// "deg" or "mm" of task coordinate i; the factor from file units to internal units.
 const char* task_unit(const mechanism::Machine& m, std::size_t i);
 double task_scale(const mechanism::Machine& m, std::size_t i);

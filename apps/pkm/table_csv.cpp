@@ -31,6 +31,7 @@ TableReader::TableReader(std::string path, std::string flag) : path_(std::move(p
   if (!f_) throw InvalidInput(fmt::format("{}: cannot open '{}'", flag_, path_));
   if (!std::getline(f_, line_)) throw InvalidInput(fmt::format("{}: empty file (expected a header of column names)", path_));
   line_no_ = 1;
+  if (line_.rfind("\xEF\xBB\xBF", 0) == 0) line_.erase(0, 3);  // a UTF-8 byte-order mark (spreadsheet "CSV UTF-8")
   header_ = std::string(trim(line_));
   if (io::first_invalid_utf8(header_) != std::string::npos)
     throw InvalidInput(fmt::format("{}:1: the header is not UTF-8 text", path_));

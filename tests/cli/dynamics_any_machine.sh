@@ -63,4 +63,26 @@ awk -F, 'NR > 1 && !($3 >= 0 && $3 < 1 && $4 > 0 && $5 >= $4 && $NF == "ok") { p
 [ -s "$TMP/im/coupling.png" ] && [ -s "$TMP/im/drive_inertia.png" ] && passes=$((passes + 1)) || fail "inertia-map figures"
 expect_exit 2 "no masses, so no dynamics" "$PKM" inertia-map --machine 2upr-pru --grid beta=-10:10:3 --grid gamma=-10:10:3 --pose z=400 --out "$TMP/im2"
 expect_absent "$TMP/im2"
+# ---- machining on a machine other than the 3PTT-2R: the generic tool-pose inverse ----
+"$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,900 --out "$TMP/mt" > "$TMP/mt.txt" 2> "$TMP/err" \
+  && passes=$((passes + 1)) || fail "machining tricept: $(cat "$TMP/err")"
+for f in trajectory.csv summary.json efforts.png; do
+  [ -s "$TMP/mt/$f" ] && passes=$((passes + 1)) || fail "machining tricept: no $f"
+done
+head -1 "$TMP/mt/trajectory.csv" | grep -q '^t,tcp_x,tcp_y,tcp_z,x,y,z,P1,P1_effort,' && passes=$((passes + 1)) \
+  || fail "machining trajectory header: $(head -1 "$TMP/mt/trajectory.csv")"
+# the power balance closes (residual far below the peak power) and the tool tip is on the part
+python3 - "$TMP/mt/summary.json" <<'PY' && passes=$((passes + 1)) || fail "machining tricept summary"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["samples"] > 1000 and s["power_balance_residual_W"] < 1e-4 * s["peak_power_W"], s
+PY
+awk -F, 'NR == 2 && ($4 - 1000) ^ 2 > 1e-12 { exit 1 }' "$TMP/mt/trajectory.csv" && passes=$((passes + 1)) \
+  || fail "machining: the first tool tip is not the part's vertex moved by --origin"
+expect_exit 2 "cannot turn its tool" "$PKM" machining --machine 3-prs --case nominal --out "$TMP/mp"
+expect_absent "$TMP/mp"
+expect_exit 2 "--origin" "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,nan,900 --out "$TMP/mp"
+expect_exit 3 "machining case '3axis' on Tricept" "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,-900 --out "$TMP/mp"
+expect_absent "$TMP/mp"
+expect_exit 2 "no masses" "$PKM" machining --machine exechon --case 3axis --tip-only --out "$TMP/mp"
 finish
