@@ -108,7 +108,7 @@ for r in rows[:6]:
     assert r["status"] in p.stderr, (r, p.stderr)
 PY
 
-# the dynamics commands need the dedicated 3PTT-2R model
-expect_exit 2 'has no dynamics model' "$PKM" mjcf --machine stewart --out "$TMP/x.xml"
+# the dynamics commands need a machine with masses
+expect_exit 2 'no masses' "$PKM" mjcf --machine exechon --out "$TMP/x.xml"
 expect_absent "$TMP/x.xml"
 finish
