@@ -307,6 +307,47 @@ ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws) {
   return out;
 }
 
+Eigen::MatrixXd coriolis_matrix(const Machine& m, const MachineModel& model, const PoseData& d, const Eigen::VectorXd& x_dot,
+                                Workspace& ws, std::vector<Eigen::MatrixXd>* dM_out) {
+  const int k = model.k;
+  require(x_dot.size() == k, "coriolis_matrix: x_dot has the wrong size");
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+  auto h = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    require(task_terms(m, model, d, v.data(), zero.data(), Vec6::Zero(), ws) == PoseStatus::ok,
+            "coriolis_matrix: actuation singularity");
+    return ws.terms.Cxd;
+  };
+  // S[j][k] = 2 B(e_j, e_k) = (h(e_j + e_k) - h(e_j - e_k)) / 2; the rates' scale cancels
+  std::vector<std::vector<Eigen::VectorXd>> S(static_cast<std::size_t>(k), std::vector<Eigen::VectorXd>(static_cast<std::size_t>(k)));
+  for (int j = 0; j < k; ++j)
+    for (int l = j; l < k; ++l) {
+      Eigen::VectorXd a = Eigen::VectorXd::Zero(k), b = Eigen::VectorXd::Zero(k);
+      a(j) += 1;
+      a(l) += 1;
+      b(j) += 1;
+      b(l) -= 1;
+      const Eigen::VectorXd v = j == l ? Eigen::VectorXd(2.0 * h(a) / 4.0) : Eigen::VectorXd((h(a) - h(b)) / 2.0);
+      // for j == l: h(2 e_j) = 4 B(e_j, e_j), so 2 B = h(2 e_j) / 2
+      S[static_cast<std::size_t>(j)][static_cast<std::size_t>(l)] = v;
+      S[static_cast<std::size_t>(l)][static_cast<std::size_t>(j)] = v;
+    }
+  std::vector<Eigen::MatrixXd> dM(static_cast<std::size_t>(k), Eigen::MatrixXd::Zero(k, k));
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j)
+      for (int l = 0; l < k; ++l)
+        dM[static_cast<std::size_t>(l)](i, j) =
+            0.5 * (S[static_cast<std::size_t>(j)][static_cast<std::size_t>(l)](i) + S[static_cast<std::size_t>(i)][static_cast<std::size_t>(l)](j));
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(k, k);
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j)
+      for (int l = 0; l < k; ++l)
+        C(i, j) += 0.5 * (dM[static_cast<std::size_t>(l)](i, j) + dM[static_cast<std::size_t>(j)](i, l) - dM[static_cast<std::size_t>(i)](j, l)) * x_dot(l);
+  // leave the workspace at the caller's state without rates
+  (void)h(zero);
+  if (dM_out) *dM_out = std::move(dM);
+  return C;
+}
+
 double kinetic_energy(const Workspace& ws) { return 0.5 * ws.x_dot.dot(ws.terms.M * ws.x_dot); }
 
 double potential_energy(const MachineModel& model, const mechanism::Rates& r) {

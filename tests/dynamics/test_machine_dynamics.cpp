@@ -481,3 +481,42 @@ TEST(AnyMachineMachining, Format1Ptt3FollowsTheBenchmarkAsTheDedicatedModelDoes)
   EXPECT_LT(worst_x, 5e-8);
   EXPECT_LT(worst_tau, 5e-9);
 }
+
+TEST(MachineDynamics, CoriolisMatrixMakesMdotMinus2CSkewAndGivesTheVelocityProductForce) {
+  // C from the Christoffel symbols of M (derivatives of M by polarisation of the exact
+  // velocity-product force): C x_dot equals that force (round-off), and M_dot - 2C is skew with
+  // M_dot from central differences of M along x_dot (test only; truncation, measured printed).
+  std::mt19937 g(21);
+  double worst_skew = 0, worst_dM = 0;
+  for (const auto& name : gallery()) {
+    const mech::Machine m = with_bodies(machines::resolve(name).machine, 5);
+    const dyn::MachineModel model = dyn::dynamics_model(m);
+    const double L = mech::machine_size(m);
+    const auto k = static_cast<Eigen::Index>(m.task.size());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const std::vector<double> x0 = pose_in(m, g, 0.3);
+    const Eigen::VectorXd xd = random_rates(m, g, 0.2 * L, 0.5);
+    const Eval e0 = evaluate(m, model, d, x0, xd, zero);
+    dyn::Workspace ws;
+    dyn::reset(m, model, d, ws);
+    std::vector<Eigen::MatrixXd> dM;
+    const Eigen::MatrixXd C = dyn::coriolis_matrix(m, model, d, xd, ws, &dM);
+    EXPECT_LT((C * xd - e0.Cxd).norm(), test::tol::roundoff * 1e2 * e0.Cxd.norm() + 1e-300) << name;
+    const double h = 1e-6;
+    mech::PoseData dp = d, dm = d;
+    const Eval ep = evaluate(m, model, dp, add(x0, xd, h, zero, 0), zero, zero);
+    const Eval em = evaluate(m, model, dm, add(x0, xd, -h, zero, 0), zero, zero);
+    const Eigen::MatrixXd Mdot = (ep.M - em.M) / (2 * h);
+    Eigen::MatrixXd dM_xd = Eigen::MatrixXd::Zero(k, k);
+    for (Eigen::Index l = 0; l < k; ++l) dM_xd += dM[static_cast<std::size_t>(l)] * xd(l);
+    const Eigen::MatrixXd N = Mdot - 2 * C;
+    worst_skew = std::max(worst_skew, (N + N.transpose()).norm() / Mdot.norm());
+    worst_dM = std::max(worst_dM, (dM_xd - Mdot).norm() / Mdot.norm());
+    // the differences' round-off, eps |M| / (h |M_dot|): measured worst 5.9e-8 and 2.9e-8
+    EXPECT_LT((N + N.transpose()).norm() / Mdot.norm(), 1e-7) << name;
+    EXPECT_LT((dM_xd - Mdot).norm() / Mdot.norm(), 6e-8) << name;
+  }
+  std::printf("worst relative: M_dot - 2C + its transpose %.3g, dM/dx x_dot against differences %.3g\n", worst_skew, worst_dM);
+}

@@ -123,6 +123,16 @@ struct ActuatorSpace {
 };
 ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws);
 
+/// The Coriolis-centrifugal matrix C(x, x_dot) of the task-space form from the Christoffel symbols
+/// of M (so that M_dot - 2 C is skew and C x_dot is the velocity-product force), at the closed pose
+/// `d`. The derivatives of M come from the exact velocity-product force h(x_dot) = C x_dot by
+/// polarisation: with S_ijk = 2 B(e_j, e_k)_i, B the symmetric bilinear form of h,
+/// dM_ij/dx_k = (S_ijk + S_jik) / 2; Gamma_ijk = (dM_ij/dx_k + dM_ik/dx_j - dM_jk/dx_i) / 2.
+/// Costs k (k + 1) / 2 + 1 evaluations of the terms (for reports, not per trajectory point).
+/// `dM` (optional) receives dM/dx_k, k matrices.
+Eigen::MatrixXd coriolis_matrix(const mechanism::Machine& m, const MachineModel& model, const mechanism::PoseData& d,
+                                const Eigen::VectorXd& x_dot, Workspace& ws, std::vector<Eigen::MatrixXd>* dM = nullptr);
+
 /// Kinetic energy 1/2 x_dot^T M x_dot (N*mm) and gravity potential -sum m g . com (N*mm, zero at
 /// O), both at the configuration of the last task_terms() (the potential from the placements of
 /// the last velocity_map() in `r`).
