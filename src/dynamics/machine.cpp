@@ -253,7 +253,9 @@ PoseStatus task_terms(const Machine& m, const MachineModel& model, const PoseDat
   // are the task rates fixed by the actuators? (J_a in scaled units: mm and rad * machine size)
   ws.Ja_scaled = ws.row_scale.asDiagonal() * t.Ja * ws.col_scale.asDiagonal();
   ws.lu.compute(ws.Ja_scaled);
-  if (!(ws.lu.rcond() > 1e-12)) return PoseStatus::singular;
+  // the pivots' spread as the test (rcond() would allocate its work vectors)
+  const auto piv = ws.lu.matrixLU().diagonal().cwiseAbs();
+  if (!(piv.minCoeff() > 1e-12 * piv.maxCoeff())) return PoseStatus::singular;
   return PoseStatus::ok;
 }
 

@@ -126,8 +126,9 @@ void reset_rates(const Machine& m, const PoseData& d, Rates& r) {
 }
 
 void velocity_map(const Machine& m, const PoseData& d, Rates& r) {
-  require(d.status == PoseStatus::ok, "velocity_map: the pose is not ok (" + d.message + ")");
-  require(sized_for(m, r) && d.work && d.work->n_theta == r.n_theta, "velocity_map: Rates not sized for this machine");
+  // messages built only on failure: this runs per trajectory point and must not allocate
+  if (d.status != PoseStatus::ok) throw InvalidInput("velocity_map: the pose is not ok (" + d.message + ")");
+  if (!(sized_for(m, r) && d.work && d.work->n_theta == r.n_theta)) throw InvalidInput("velocity_map: Rates not sized for this machine");
   Rates::Work& w = *r.work;
   const double L = w.L;
   const Mat6 D = scaling(d.p, L);
@@ -239,7 +240,7 @@ void velocity_map(const Machine& m, const PoseData& d, Rates& r) {
 }
 
 void acceleration_bias(const Machine& m, const PoseData& d, const double* x_dot, Rates& r) {
-  require(sized_for(m, r), "acceleration_bias: Rates not sized for this machine");
+  if (!sized_for(m, r)) throw InvalidInput("acceleration_bias: Rates not sized for this machine");
   Rates::Work& w = *r.work;
   for (int j = 0; j < r.k; ++j) r.x_dot(j) = x_dot[j];
   r.u.noalias() = r.U * r.x_dot;
