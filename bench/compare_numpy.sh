@@ -10,7 +10,7 @@ trap 'rm -rf "$T"' EXIT
 W=0,0,1,0,0,0
 PY=/usr/bin/python3
 best() { sort -n | head -1; }
-run_pkm() { local s e; s=$(date +%s.%N); "$B/bin/pkm" vsi-map --z 400 --beta -40:40:1001 --gamma -40:40:1001 --wrench $W --out "$T/pkm" --no-figures >/dev/null; e=$(date +%s.%N); echo "$e - $s" | bc; }
+run_pkm() { local s e; s=$(date +%s.%N); "$B/bin/pkm" vsi-map --machine 2upr-pru --z 400 --beta -40:40:1001 --gamma -40:40:1001 --wrench $W --out "$T/pkm" --no-figures >/dev/null; e=$(date +%s.%N); echo "$e - $s" | bc; }
 run_np() { local s e; s=$(date +%s.%N); $PY bench/numpy_vsi_map.py 400 -40:40:1001 -40:40:1001 $W "$T/np.csv" >/dev/null; e=$(date +%s.%N); echo "$e - $s" | bc; }
 tp=$(for i in 1 2 3; do run_pkm; done | best)
 tn=$(for i in 1 2; do run_np; done | best)

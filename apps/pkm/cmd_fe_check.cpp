@@ -130,7 +130,7 @@ const Command reg([](CLI::App& app) {
   auto* sub = app.add_subcommand("fe-check",
                                  "Independent finite-element check (CalculiX ccx) of the stiffness at one pose: FE "
                                  "compliance and deformation next to the analytic model's");
-  add_machine_flags(sub, opt->machine, "2upr-pru", true);
+  add_machine_flags(sub, opt->machine, "", true);
   sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm")->required();
   sub->add_option("--model", opt->model, "beam (Timoshenko beams, exact) or solid (gmsh-meshed rods)")
       ->capture_default_str();

@@ -96,7 +96,7 @@ void run(const Options& o) {
 const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand("stiffness", "Elastostatic stiffness of a machine at one pose");
-  add_machine_flags(sub, opt->machine, "2upr-pru", true);
+  add_machine_flags(sub, opt->machine, "", true);
   sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm (base axes)")->required();
   sub->add_flag("--json", opt->json, "one JSON object on stdout");
   sub->callback([opt] { run(*opt); });

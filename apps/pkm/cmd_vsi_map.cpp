@@ -114,7 +114,7 @@ void run(const Options& o) {
 const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand("vsi-map", "VSI maps of a machine over two task coordinates, the others fixed");
-  add_machine_flags(sub, opt->machine, "2upr-pru", false);
+  add_machine_flags(sub, opt->machine, "", false);
   sub->add_option("--grid", opt->grid,
                   "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates; NAME=N or NAME alone: over the "
                   "file's range of NAME, N (default 41) points");

@@ -28,12 +28,10 @@ double task_scale(const mechanism::Machine& m, std::size_t i) { return m.task.at
 void add_machine_flags(CLI::App* sub, MachineArgs& a, const std::string& default_machine, bool pose) {
   a.machine = default_machine;
   auto* opt = sub->add_option("--machine", a.machine,
-                              "built-in name (" + fmt::format("{}", fmt::join(machines::builtin_names(), ", ")) +
+                              std::string(default_machine.empty() ? "(required) " : "") + "built-in name (" +
+                                  fmt::format("{}", fmt::join(machines::builtin_names(), ", ")) +
                                   "), a format-1 machine file or a dedicated file (machine: 2upr-pru / 3ptt-2r)");
-  if (default_machine.empty())
-    opt->required();
-  else
-    opt->capture_default_str();
+  if (!default_machine.empty()) opt->capture_default_str();
   sub->add_option("--set", a.set, "parameter values of the machine file: name=value,... (file units)");
   if (!pose) return;
   sub->add_option("--pose", a.pose, "task coordinates: name=value,... (mm and deg), e.g. z=320,a=5,b=-4");
@@ -69,6 +67,9 @@ std::vector<std::pair<std::string, double>> parse_assignments(const std::string&
 }
 
 machines::Resolved resolve_machine(const MachineArgs& a) {
+  if (a.machine.empty())
+    throw InvalidInput(fmt::format("--machine is required: a built-in name ({}) or a machine file (docs/machine-format.md)",
+                                   fmt::join(machines::builtin_names(), ", ")));
   io::Parameters set;
   for (const auto& [k, v] : parse_assignments("--set", a.set)) set[k] = v;
   return machines::resolve(a.machine, set);

@@ -14,14 +14,14 @@ expect() {  # expect CODE ARGS...
 }
 
 # a beam check of seed-000 case 3: deck, ccx output and JSON
-expect 0 fe-check --beta 30 --gamma 30 --z 400 --wrench 1,1,1,1000,1000,1000 --out "$T/case3" --json
+expect 0 fe-check --machine 2upr-pru --beta 30 --gamma 30 --z 400 --wrench 1,1,1,1000,1000,1000 --out "$T/case3" --json
 for f in pkm_fe.inp pkm_fe.dat pkm_fe.log; do [ -s "$T/case3/$f" ] || fail "missing $f"; done
 for k in '"fe"' '"analytic"' '"compliance"' '"deformation"' '"model"' '"nodes"' '"elements"' '"solver_seconds"' '"constraint_residual"'; do
   grep -q "$k" "$T/out" || fail "JSON lacks $k"
 done
 grep -q '"model": "beam"' "$T/out" || fail "model is not beam"
 # the text form names both models and the errors
-expect 0 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out "$T/case1"
+expect 0 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out "$T/case1"
 grep -q "analytic" "$T/out" || fail "no analytic column"
 grep -q "worst relative error" "$T/out" || fail "no relative errors"
 
@@ -29,21 +29,21 @@ grep -q "worst relative error" "$T/out" || fail "no relative errors"
 # tolerance it cannot meet is exit 4 naming the worst entry, with the results still printed and
 # written (the check ran)
 grep -q "^verdict: agree (worst compliance entry C\[" "$T/out" || fail "no verdict line"
-expect 4 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict"
+expect 4 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict"
 grep -q "^verdict: DISAGREE" "$T/out" || fail "no DISAGREE verdict on stdout"
 grep -q "worst relative error" "$T/out" || fail "results not printed with exit 4"
 grep -q "compliances disagree: C\[[a-z]*,[FM][xyz]\] is .* (FE) against .* (analytic).*beyond the tolerance 1e-12" "$T/err" \
   || { cat "$T/err"; fail "exit 4 message does not name the worst entry, both values and the tolerance"; }
 [ -s "$T/strict/pkm_fe.dat" ] || fail "results not written with exit 4"
-expect 4 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict_json" --json
+expect 4 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-12 --out "$T/strict_json" --json
 python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees"] is False and j["tolerance"] == 1e-12 and j["worst_entry"]["name"].startswith("C[")' "$T/out" \
   || fail "JSON with exit 4 lacks agrees/tolerance/worst_entry"
-expect 0 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-4 --out "$T/loose" --json
+expect 0 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-4 --out "$T/loose" --json
 python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees"] is True and j["worst_entry"]["scaled_error"] < 1e-4' "$T/out" \
   || fail "JSON of an agreeing check"
 # bad tolerances: exit 2 before anything is written
 for tol in 0 -1e-3 nan inf abc 1e-3,2; do
-  expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance "$tol" --out "$T/badtol"
+  expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance "$tol" --out "$T/badtol"
   grep -q -- "--tolerance" "$T/err" || fail "message for --tolerance $tol does not name the flag"
   [ ! -e "$T/badtol" ] || fail "output written for --tolerance $tol"
 done
@@ -80,20 +80,20 @@ PY
 done
 
 # invalid input: exit 2, nothing written
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1 --out "$T/bad1"
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1 --out "$T/bad1"
 [ ! -e "$T/bad1" ] || fail "output written on invalid wrench"
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --model plate --out "$T/bad2"
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --mesh huge --out "$T/bad3"
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --coupling glue --out "$T/bad4"
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --model plate --out "$T/bad2"
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --mesh huge --out "$T/bad3"
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --coupling glue --out "$T/bad4"
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0
 # ccx missing: exit 2, a message naming it, nothing written
-expect 2 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx /nonexistent/ccx --out "$T/noccx"
+expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx /nonexistent/ccx --out "$T/noccx"
 grep -q "/nonexistent/ccx" "$T/err" || fail "message does not name the missing ccx"
 [ ! -e "$T/noccx" ] || fail "output written without ccx"
-PKM_CCX=/nonexistent/ccx2 "$PKM" fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out "$T/noccx2" 2> "$T/err" > /dev/null
+PKM_CCX=/nonexistent/ccx2 "$PKM" fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out "$T/noccx2" 2> "$T/err" > /dev/null
 [ $? = 2 ] || fail "PKM_CCX pointing nowhere is not exit 2"
 # unreachable pose: exit 3
-expect 3 fe-check --beta 40 --gamma 0 --z 450 --wrench 0,0,1,0,0,0 --out "$T/unreach"
+expect 3 fe-check --machine 2upr-pru --beta 40 --gamma 0 --z 450 --wrench 0,0,1,0,0,0 --out "$T/unreach"
 [ ! -e "$T/unreach" ] || fail "output written for an unreachable pose"
 # a failing solver: exit 3, nothing left behind
 cat > "$T/crash_ccx" <<'EOS'
@@ -102,21 +102,21 @@ echo " *ERROR in something: the solver gave up"
 exit 201
 EOS
 chmod +x "$T/crash_ccx"
-expect 3 fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx "$T/crash_ccx" --out "$T/crash"
+expect 3 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --ccx "$T/crash_ccx" --out "$T/crash"
 grep -q "gave up" "$T/err" || fail "message does not quote ccx's error"
 [ ! -e "$T/crash" ] || fail "partial output left after a failed solve"
 # a relative --out: ccx's own output goes to its log file, not to the terminal
 PKM_ABS="$(cd "$(dirname "$PKM")" && pwd)/$(basename "$PKM")"
-(cd "$T" && "$PKM_ABS" fe-check --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rel > rel.out 2>&1) || fail "relative --out failed"
+(cd "$T" && "$PKM_ABS" fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rel > rel.out 2>&1) || fail "relative --out failed"
 grep -q "Total CalculiX Time" "$T/rel.out" && fail "ccx output leaked to the terminal with a relative --out"
 grep -q "Total CalculiX Time" "$T/rel/pkm_fe.log" || fail "ccx log missing with a relative --out"
 # the solid model with a relative --out: gmsh's log goes to its file too, stdout is only the
 # JSON (coarse case 1, about 8 s; skipped without gmsh)
 if command -v gmsh >/dev/null 2>&1; then
-  (cd "$T" && "$PKM_ABS" fe-check --model solid --mesh coarse --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rels --json \
+  (cd "$T" && "$PKM_ABS" fe-check --machine 2upr-pru --model solid --mesh coarse --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --out rels --json \
      > rels.out 2> rels.err) || { cat "$T/rels.err"; fail "solid fe-check with a relative --out failed"; }
   python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$T/rels.out" \
-    || { head -c 600 "$T/rels.out"; fail "solid fe-check --json: stdout is not JSON alone"; }
+    || { head -c 600 "$T/rels.out"; fail "solid fe-check --machine 2upr-pru --json: stdout is not JSON alone"; }
   ls "$T"/rels/*.log > /dev/null 2>&1 || fail "no gmsh/ccx logs under the relative --out"
 else
   echo "gmsh not found: solid relative --out check skipped"

@@ -8,7 +8,7 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 W=0,0,1000,0,0,0
 
 # memory: 1e10 poses x 102 B = 1.02 TB (dedicated kernel), and 25e6 x 102 B = 2.55 GB (generic)
-expect_exit 2 'would need about 1.02 TB of memory (limit 2 GB' "$PKM" vsi-map --z 400 --beta -40:40:100000 \
+expect_exit 2 'would need about 1.02 TB of memory (limit 2 GB' "$PKM" vsi-map --machine 2upr-pru --z 400 --beta -40:40:100000 \
   --gamma -40:40:100000 --wrench $W --out "$TMP/m1" --no-figures
 expect_absent "$TMP/m1"
 expect_exit 2 'would need about 2.55 GB of memory' "$PKM" vsi-map --machine stewart --grid x=-50:50:5000 \
@@ -22,12 +22,12 @@ expect_absent "$TMP/m3"
 # time: 400 maps of 4000 x 4000 poses at 0.6 us on one core = 3840 s = 1.07 h
 Z=$(seq -s, 300 699)
 expect_exit 2 'would take about 1.07 h on 1 core (dedicated kernel at 0.6 us per pose and core; limit 1 h)' \
-  "$PKM" vsi-map --z "$Z" --beta -40:40:4000 --gamma -40:40:4000 --wrench $W --out "$TMP/t1" --no-figures
+  "$PKM" vsi-map --machine 2upr-pru --z "$Z" --beta -40:40:4000 --gamma -40:40:4000 --wrench $W --out "$TMP/t1" --no-figures
 expect_absent "$TMP/t1"
 grep -q -- '--force' "$TMP/stderr" && passes=$((passes + 1)) || fail "the time refusal does not name --force"
 
 # --force lifts the time limit: the same run starts (then is interrupted: exit 130, nothing written)
-"$PKM" vsi-map --z "$Z" --beta -40:40:4000 --gamma -40:40:4000 --wrench $W --out "$TMP/t2" --no-figures --force \
+"$PKM" vsi-map --machine 2upr-pru --z "$Z" --beta -40:40:4000 --gamma -40:40:4000 --wrench $W --out "$TMP/t2" --no-figures --force \
   > /dev/null 2> "$TMP/force.err" &
 pid=$!
 for i in $(seq 1 200); do ls -A "$TMP" | grep -q '^\.t2\.pkm-tmp-' && break; sleep 0.05; done
