@@ -220,7 +220,9 @@ void check_state(const mech::Machine& m, Mj& mj, std::mt19937& g, Worst& w, cons
 
 TEST(MujocoAnyMachine, GalleryMachinesWithMassesGiveMuJoCosEfforts) {
   std::mt19937 g(17);
-  for (const char* name : {"3ptt-2r", "stewart", "tricept", "3-prs"}) {
+  // four gallery machines and a file a new user wrote from the docs (a 3-UPU tripod with masses)
+  const std::string user = std::string(PKM_TEST_DATA_DIR) + "/new_user_3upu_masses.yaml";
+  for (const std::string name : {"3ptt-2r", "stewart", "tricept", "3-prs", user.c_str()}) {
     const mech::Machine m = machines::resolve(name).machine;
     io::MjcfOptions opt;
     opt.point_inertia = 1e-14;  // negligible next to every real body (MuJoCo needs > 1e-15)
@@ -229,7 +231,7 @@ TEST(MujocoAnyMachine, GalleryMachinesWithMassesGiveMuJoCosEfforts) {
     Mj mj(io::to_mjcf(m, opt));
     Worst w;
     for (int s = 0; s < 5; ++s) check_state(m, mj, g, w, name);
-    std::printf("%-8s closure: position %.2g (of the machine size), velocity %.2g, acceleration %.2g; efforts %.2g\n", name,
+    std::printf("%-8s closure: position %.2g (of the machine size), velocity %.2g, acceleration %.2g; efforts %.2g\n", m.name.c_str(),
                 w.pos, w.vel, w.acc, w.effort);
     EXPECT_LT(w.pos, 1e3 * test::tol::eps) << name;  // round-off (measured below 1.2e-15)
     EXPECT_LT(w.vel, 1e3 * test::tol::eps) << name;
