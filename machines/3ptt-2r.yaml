@@ -77,7 +77,23 @@ parameters:
   link_mass: 1.5          # kg, each of the six rods
   platform_mass: 20       # kg, platform with its lower joints
   h1_mass: 12             # kg, head body H1 (C axis)
+  h1_com_x: 40            # mm, COM of H1 from p (in R1 = B's axes at home)
+  h1_com_y: 0
+  h1_com_z: -80
+  h1_Ixx: 0.08            # kg m^2, principal inertias of H1 about its COM (R1 axes)
+  h1_Iyy: 0.08
+  h1_Izz: 0.05
   h2_mass: 10             # kg, head body H2 (A axis, spindle, tool)
+  h2_com_x: 30            # mm, COM of H2 from the A-axis point (in R2 = B's axes at home)
+  h2_com_y: 0
+  h2_com_z: -80
+  h2_Ixx: 0.06            # kg m^2, principal inertias of H2 about its COM (R2 axes)
+  h2_Iyy: 0.06
+  h2_Izz: 0.02
+  screw_drive: 0          # kg, screw + rotor inertia reflected to each saddle (drive inertia)
+  rotor_C: 0              # kg m^2, C-motor rotor inertia on the C axis
+  rotor_A: 0              # kg m^2, A-motor rotor inertia on the A axis
+  g: 9.81                 # m/s^2, gravity along -z
   E: 210000               # MPa, steel rods
   G: 80000                # MPa
   link_spacing: 120       # mm, the two rods of a leg along t_i (the dedicated model's; stiffness only)
@@ -116,6 +132,7 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        drive: {inertia: screw_drive}
         limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c1", "screw_radius*s1", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U1a
@@ -141,6 +158,7 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        drive: {inertia: screw_drive}
         limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c2", "screw_radius*s2", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U2a
@@ -166,6 +184,7 @@ limbs:
         axis: [0, 0, 1]
         actuated: true
         offset: s_h
+        drive: {inertia: screw_drive}
         limits: [stroke_min, "stroke_min + stroke"]
         body: {mass: saddle_mass, com: ["screw_radius*c3", "screw_radius*s3", s_h], inertia: [0, 0, 0, 0, 0, 0]}
       - name: U3a
@@ -192,11 +211,13 @@ head:
       type: R
       at: [0, 0, z0]
       axis: [0, 0, 1]
-      body: {mass: h1_mass, com: [40, 0, "z0 - 80"], inertia: [0.08, 0.08, 0.05, 0, 0, 0]}
+      drive: {inertia: rotor_C}
+      body: {mass: h1_mass, com: [h1_com_x, h1_com_y, "z0 + h1_com_z"], inertia: [h1_Ixx, h1_Iyy, h1_Izz, 0, 0, 0]}
     - name: A
       type: R
       at: [d2_x, d2_y, "z0 + d2_z"]
       axis: [1, 0, 0]
-      body: {mass: h2_mass, com: ["d2_x + 30", d2_y, "z0 + d2_z - 80"], inertia: [0.06, 0.06, 0.02, 0, 0, 0]}
+      drive: {inertia: rotor_A}
+      body: {mass: h2_mass, com: ["d2_x + h2_com_x", "d2_y + h2_com_y", "z0 + d2_z + h2_com_z"], inertia: [h2_Ixx, h2_Iyy, h2_Izz, 0, 0, 0]}
   tool: ["d2_x + tip_x", "d2_y + tip_y", "z0 + d2_z + tip_z"]
-gravity: [0, 0, -9.81]
+gravity: [0, 0, "-g"]

@@ -126,13 +126,12 @@ void run(const Options& o) {
   mc.force.teeth = o.teeth;
   mc.force.validate();
   const auto resolved = resolve_machine(o.machine);
-  if (!resolved.ptt3_2r || !o.origin.empty() || o.tip_only) {
+  if (!has_seed001_layout(resolved.machine) || !o.origin.empty() || o.tip_only) {
     run_any(o, resolved, mc);
     return;
   }
-  const auto& model = *resolved.ptt3_2r;
   io::StagedDir dir(o.out);
-  const MachiningRun r = run_machining(model, o.machine.machine, mc, true);
+  const MachiningRun r = run_machining(resolved.machine, o.machine.machine, mc, true);
   stage_machining_outputs(dir, "", r);
   dir.commit();
   const auto& s = r.summary;

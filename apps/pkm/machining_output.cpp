@@ -1,5 +1,7 @@
 #include "machining_output.hpp"
 
+#include "pkm/machining/any_machine.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -15,12 +17,19 @@ namespace pkm::cli {
 namespace mc_ = pkm::machining;
 namespace ptt = pkm::machines::ptt3_2r;
 
-ptt::Model resolve_ptt3_2r_machine(const MachineArgs& args) {
-  return machines::require_ptt3_2r(resolve_machine(args), "machining");
+bool has_seed001_layout(const mechanism::Machine& m) {
+  if (m.task.size() != 5 || m.head.joints.size() != 2) return false;
+  for (int i = 0; i < 3; ++i)
+    if (m.task[static_cast<std::size_t>(i)].pose_index != i) return false;
+  for (int i = 0; i < 2; ++i)
+    if (m.task[static_cast<std::size_t>(3 + i)].head_joint != i || m.head.joints[static_cast<std::size_t>(i)].type != mechanism::JointType::R)
+      return false;
+  return m.actuator_count() == 3;
 }
 
-MachiningRun run_machining(const ptt::Model& model, const std::string& machine_label, const mc_::MachiningCase& mc,
+MachiningRun run_machining(const mechanism::Machine& m, const std::string& machine_label, const mc_::MachiningCase& mc,
                            bool progress) {
+  require(has_seed001_layout(m), "the seed-001 machining outputs need a machine with the 3PTT-2R's layout");
   MachiningRun run;
   run.machine = machine_label;
   run.mc = mc;
@@ -31,8 +40,35 @@ MachiningRun run_machining(const ptt::Model& model, const std::string& machine_l
       fmt::print(stderr, "\rpkm machining {}: {:3.0f} %", mc.name, 100 * f);
       std::fflush(stderr);
     };
-  run.samples = mc_::simulate(model, mc, cb);
+  const auto any = mc_::simulate_any(m, mc, Vec3::Zero(), true, cb);
   if (tty) fmt::print(stderr, "\n");
+  // the seed-001 layout: x = [p, th1, th2], q = [s1 s2 s3 th1 th2], efforts [F1 F2 F3 T_C T_A]
+  run.samples.resize(any.size());
+  for (std::size_t i = 0; i < any.size(); ++i) {
+    const auto& a = any[i];
+    auto& s = run.samples[i];
+    s.path = a.path;
+    s.tool = a.tool_state;
+    s.force = a.force;
+    for (int c = 0; c < 5; ++c) s.x(c) = a.x[static_cast<std::size_t>(c)];
+    s.x_dot = a.x_dot;
+    s.x_ddot = a.x_ddot;
+    s.q = a.q;
+    s.q_dot = a.q_dot;
+    s.q_ddot = a.q_ddot;
+    s.tau.total = a.tau.total;
+    s.tau.gravity = a.tau.gravity;
+    s.tau.inertial = a.tau.inertial;
+    s.tau.coriolis = a.tau.velocity;
+    s.tau.external = a.tau.tool;
+    s.coupling = a.coupling_matrix;
+    s.cross_force = a.cross_force;
+    s.energy = a.energy;
+    s.power_actuators = a.power_actuators;
+    s.power_tool = a.power_tool;
+    s.energy_rate = a.energy_rate;
+    s.power_residual = a.power_residual;
+  }
   run.summary = mc_::summarize(run.samples);
   return run;
 }

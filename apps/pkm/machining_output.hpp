@@ -7,11 +7,13 @@
 
 #include "pkm/io/output.hpp"
 #include "pkm/machining/simulation.hpp"
+#include "pkm/mechanism/model.hpp"
 
 namespace pkm::cli {
 
-/// The built-in name "3ptt-2r" or a 3PTT-2R machine file (YAML).
-machines::ptt3_2r::Model resolve_ptt3_2r_machine(const struct MachineArgs& args);
+/// True when `m` has the 3PTT-2R's layout of the seed-001 outputs: task x, y, z and two head R
+/// joints, actuators three limb joints and the two head joints.
+bool has_seed001_layout(const mechanism::Machine& m);
 
 struct MachiningRun {
   std::string machine;  ///< as given on the command line
@@ -20,8 +22,10 @@ struct MachiningRun {
   machining::Summary summary;
 };
 
-/// Runs the case; with `progress`, a progress line on stderr (only when stderr is a terminal).
-MachiningRun run_machining(const machines::ptt3_2r::Model& model, const std::string& machine_label,
+/// Runs the case on `m` (has_seed001_layout) through the generic tool-pose inverse and dynamics
+/// (machining/any_machine.hpp); with `progress`, a progress line on stderr (only when stderr is a
+/// terminal). Throws InvalidInput when `m` has another layout.
+MachiningRun run_machining(const mechanism::Machine& m, const std::string& machine_label,
                            const machining::MachiningCase& mc, bool progress);
 
 /// The summary.json object (keys carry units).

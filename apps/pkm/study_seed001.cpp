@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "machining_output.hpp"
+#include "pkm/machines/registry.hpp"
 #include "pkm/io/output.hpp"
 
 namespace pkm::cli {
@@ -50,12 +51,14 @@ std::string g(double v, int digits = 4) {
 void run_study(const std::string& out_dir, const std::vector<std::string>& options) {
   for (const auto& o : options)
     if (!o.empty()) fmt::print(stderr, "pkm reproduce seed001: option '{}' has no effect on this study\n", o);
-  const ptt::Model model = ptt::Model::defaults();
+  // the built-in 3PTT-2R's format-1 description through the generic dynamics (the hand-written
+  // model is the tests' independent reference)
+  const mechanism::Machine machine = machines::resolve(ptt::kName).machine;
   io::StagedDir dir(out_dir);
   std::vector<MachiningRun> runs;
   nlohmann::json cases = nlohmann::json::object();
   for (const auto& name : machining::case_names()) {
-    runs.push_back(run_machining(model, ptt::kName, machining::named_case(name), true));
+    runs.push_back(run_machining(machine, ptt::kName, machining::named_case(name), true));
     stage_machining_outputs(dir, name + "/", runs.back());
     cases[name] = machining_summary_json(runs.back());
   }

@@ -30,8 +30,8 @@ io::Parameters upr_pru_parameters(const upr_pru::Model& m) {
           {"G_pru", m.pru_material.G}};
 }
 
-/// The dedicated 3PTT-2R model as parameters of machines/dedicated/3ptt-2r.yaml (geometry and masses).
-io::Parameters ptt3_2r_parameters(const ptt3_2r::Model& m) {
+/// The geometry and masses of the dedicated 3PTT-2R model as format-1 parameters.
+io::Parameters ptt3_2r_geometry_and_masses(const ptt3_2r::Model& m) {
   return {{"a1", m.screw_angle[0] / units::deg},
           {"a2", m.screw_angle[1] / units::deg},
           {"a3", m.screw_angle[2] / units::deg},
@@ -51,6 +51,35 @@ io::Parameters ptt3_2r_parameters(const ptt3_2r::Model& m) {
           {"platform_mass", m.platform_mass / units::kg},
           {"h1_mass", m.h1_mass / units::kg},
           {"h2_mass", m.h2_mass / units::kg}};
+}
+
+/// The dedicated 3PTT-2R model as parameters of machines/3ptt-2r.yaml (geometry, masses, head
+/// bodies, drives, gravity, the saddle stroke when the file gives one). Not carried: the Hooke
+/// bend limit (a cone, where the format-1 file bounds each U angle) and the link spacing
+/// (stiffness only in the format-1 file: the parallelogram's two rods move alike).
+io::Parameters ptt3_2r_parameters(const ptt3_2r::Model& m) {
+  io::Parameters p = ptt3_2r_geometry_and_masses(m);
+  p["h1_com_x"] = m.h1_com.x();
+  p["h1_com_y"] = m.h1_com.y();
+  p["h1_com_z"] = m.h1_com.z();
+  p["h1_Ixx"] = m.h1_inertia.x() / units::kg_m2;
+  p["h1_Iyy"] = m.h1_inertia.y() / units::kg_m2;
+  p["h1_Izz"] = m.h1_inertia.z() / units::kg_m2;
+  p["h2_com_x"] = m.h2_com.x();
+  p["h2_com_y"] = m.h2_com.y();
+  p["h2_com_z"] = m.h2_com.z();
+  p["h2_Ixx"] = m.h2_inertia.x() / units::kg_m2;
+  p["h2_Iyy"] = m.h2_inertia.y() / units::kg_m2;
+  p["h2_Izz"] = m.h2_inertia.z() / units::kg_m2;
+  p["screw_drive"] = m.screw_reflected_mass / units::kg;
+  p["rotor_C"] = m.rotor_inertia_C / units::kg_m2;
+  p["rotor_A"] = m.rotor_inertia_A / units::kg_m2;
+  p["g"] = -m.gravity.z() / units::m;
+  if (m.has_stroke) {
+    p["stroke_min"] = m.stroke_min;
+    p["stroke"] = m.stroke_max - m.stroke_min;
+  }
+  return p;
 }
 
 /// --set applied to the dedicated 2-UPR-PRU model; false when a name is not one of its own.

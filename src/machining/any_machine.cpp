@@ -189,6 +189,7 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
     AnySample& a = out[s];
     a.path = path[s];
     const ToolState ts = tool_state(mc.surface, mc.law, path[s], mc.axes);
+    a.tool_state = ts;
     a.tool = target_of(ts, origin, orient);
     // the case's head law fills what the tool leaves open (the first two head joints)
     a.tool.prefer.assign(m.task.size(), false);
@@ -215,7 +216,17 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
     dyn::efforts(model, ws, a.tau);
     dyn::actuator_values(model, d, a.q);
     a.q_dot = ws.terms.Ja * a.x_dot;
-    a.coupling = dyn::max_coupling(dyn::actuator_space(model, ws).M);  // in the actuator coordinates, as seed 001
+    a.q_ddot = ws.terms.Ja * a.x_ddot;  // + (J_a)_dot x_dot: the actuated freedoms' bias
+    for (int j = 0; j < model.k; ++j) {
+      const auto& A = model.actuators[static_cast<std::size_t>(j)];
+      if (A.freedom >= 0) a.q_ddot(j) += ws.rates.u_dot_bias(A.freedom);
+    }
+    const Eigen::MatrixXd Mq = dyn::actuator_space(model, ws).M;  // in the actuator coordinates, as seed 001
+    a.coupling = dyn::max_coupling(Mq);
+    a.coupling_matrix = Mq;
+    a.cross_force = Mq * a.q_ddot - Mq.diagonal().cwiseProduct(a.q_ddot);
+    for (int i = 0; i < model.k; ++i)
+      for (int j = 0; j < model.k; ++j) a.coupling_matrix(i, j) = std::abs(Mq(i, j)) / std::sqrt(Mq(i, i) * Mq(j, j));
     a.energy = dyn::kinetic_energy(ws) + dyn::potential_energy(model, ws.rates);
     a.power_actuators = a.tau.total.dot(a.q_dot);
     const Vec6 tool_twist = ws.terms.J_tool * a.x_dot;  // [tip velocity; tool angular velocity]

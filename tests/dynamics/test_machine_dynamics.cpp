@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <random>
+#include <fstream>
+#include <iterator>
+#include <cstdio>
+#include <unistd.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -519,4 +523,57 @@ TEST(MachineDynamics, CoriolisMatrixMakesMdotMinus2CSkewAndGivesTheVelocityProdu
     EXPECT_LT((dM_xd - Mdot).norm() / Mdot.norm(), 6e-8) << name;
   }
   std::printf("worst relative: M_dot - 2C + its transpose %.3g, dM/dx x_dot against differences %.3g\n", worst_skew, worst_dM);
+}
+
+TEST(MachineDynamics, ADedicated3Ptt2RFileMeansTheSameMachineThroughTheGenericPath) {
+  // A dedicated file with non-default head bodies, drives, gravity and stroke: its format-1
+  // translation (what every dynamics command now runs) gives the dedicated model's efforts.
+  std::ifstream in(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/3ptt-2r.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& a, const std::string& b) {
+    const auto p = text.find(a);
+    ASSERT_NE(p, std::string::npos) << a;
+    text.replace(p, a.size(), b);
+  };
+  replace("h1_com: [40, 0, -80]", "h1_com: [35, 12, -70]");
+  replace("h1_inertia: [0.08, 0.08, 0.05]", "h1_inertia: [0.09, 0.07, 0.04]");
+  replace("h2_com: [30, 0, -80]", "h2_com: [25, -8, -95]");
+  replace("h2_inertia: [0.06, 0.06, 0.02]", "h2_inertia: [0.05, 0.065, 0.025]");
+  replace("gravity: 9.81", "gravity: 9.79");
+  replace("# stroke: [0, 850]", "stroke: [100, 1100]");
+  replace("screw_reflected_mass: 0", "screw_reflected_mass: 150");
+  replace("rotor_inertia_C: 0", "rotor_inertia_C: 0.002");
+  replace("rotor_inertia_A: 0", "rotor_inertia_A: 0.0015");
+  const std::string path = ::testing::TempDir() + "/pkm_dedicated_3ptt2r_" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << text;
+  }
+  const auto res = machines::resolve(path);
+  std::remove(path.c_str());
+  ASSERT_TRUE(res.ptt3_2r.has_value());
+  const mech::Machine& m = res.machine;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
+  std::mt19937 g(31);
+  double worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const std::vector<double> x = pose_in(m, g, 0.6);
+    const Eigen::VectorXd xd = random_rates(m, g, 300, 2), xdd = random_rates(m, g, 3000, 10);
+    const Vec3 F(20, -10, 30);
+    Vec6 W;
+    W << F, Vec3::Zero();
+    const Eval e = evaluate(m, model, d, x, xd, xdd, W);
+    const ptt::Vec5 xv(x[0], x[1], x[2], x[3], x[4]);
+    const ptt::InverseDynamics ref = ptt::inverse_dynamics_checked(*res.ptt3_2r, xv, xd, xdd, F);
+    const Eigen::VectorXd tr = ref.tau.total;
+    worst = std::max(worst, rel(e.tau, tr));
+  }
+  std::printf("dedicated file through the generic path: worst %.3g\n", worst);
+  EXPECT_LT(worst, 2e4 * test::tol::eps);
+  // the stroke reaches the format-1 limits: a saddle height of 1100 + is refused
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  EXPECT_EQ(mech::close_loops(m, {0, 0, 700, 0, 0}, d), PoseStatus::limit) << d.message;
 }

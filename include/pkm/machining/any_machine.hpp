@@ -49,13 +49,16 @@ PoseStatus tool_inverse(const mechanism::Machine& m, const dynamics::MachineMode
 /// One sample of the run (library units).
 struct AnySample {
   PathPoint path;
+  ToolState tool_state;                 ///< the case's tool state (tip, normal, head law)
   ToolTarget tool;
   CuttingForce force;                   ///< the workpiece's force on the tool tip, N
   std::vector<double> x;                ///< task coordinates (mm, rad)
   Eigen::VectorXd x_dot, x_ddot;        ///< their rates
-  Eigen::VectorXd q, q_dot;             ///< actuator values (offset applied) and rates
+  Eigen::VectorXd q, q_dot, q_ddot;     ///< actuator values (offset applied), rates, accelerations
   dynamics::Efforts tau;                ///< efforts (N, N*mm) and their parts
   double coupling = 0;                  ///< largest normalised off-diagonal entry of M_q (actuator coordinates, seed 001)
+  Eigen::MatrixXd coupling_matrix;      ///< |M_q,ij| / sqrt(M_q,ii M_q,jj)
+  Eigen::VectorXd cross_force;          ///< sum_{j != i} M_q,ij q_ddot_j (N, N*mm): what axis i feels from the others
   double energy = 0;                    ///< T + U, N*mm
   double power_actuators = 0, power_tool = 0, energy_rate = 0, power_residual = 0;  ///< N*mm/s
 };
