@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
+#include "pkm/machining/power_balance.hpp"
 
 namespace pkm::machining {
 
@@ -234,20 +235,16 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
     if (progress && s % every == 0) progress(static_cast<double>(s) / static_cast<double>(path.size()));
   }
   // d(T + U)/dt: three-point second-order differences on the (possibly uneven) time grid
-  const std::size_t n = out.size();
-  auto E = [&](std::size_t i) { return out[i].energy; };
-  auto T = [&](std::size_t i) { return out[i].path.t; };
-  auto deriv = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t at) {
-    const double ta = T(a), tb = T(b), tc = T(c), t = T(at);
-    return E(a) * ((t - tb) + (t - tc)) / ((ta - tb) * (ta - tc)) + E(b) * ((t - ta) + (t - tc)) / ((tb - ta) * (tb - tc)) +
-           E(c) * ((t - ta) + (t - tb)) / ((tc - ta) * (tc - tb));
-  };
-  if (n >= 3)
-    for (std::size_t s = 0; s < n; ++s) {
-      const std::size_t a = s == 0 ? 0 : (s == n - 1 ? n - 3 : s - 1);
-      out[s].energy_rate = deriv(a, a + 1, a + 2, s);
-      out[s].power_residual = out[s].power_actuators + out[s].power_tool - out[s].energy_rate;
-    }
+  std::vector<double> times, energies;
+  for (const auto& sample : out) {
+    times.push_back(sample.path.t);
+    energies.push_back(sample.energy);
+  }
+  const std::vector<double> rates = three_point_rates(times, energies);
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    out[i].energy_rate = rates[i];
+    out[i].power_residual = out[i].power_actuators + out[i].power_tool - out[i].energy_rate;
+  }
   if (progress) progress(1.0);
   return out;
 }

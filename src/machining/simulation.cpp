@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pkm/core/error.hpp"
+#include "pkm/machining/power_balance.hpp"
 
 namespace pkm::machining {
 
@@ -73,23 +74,16 @@ std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
     s.power_tool = s.force.total.dot(s.tool.v_tip);
     if (progress && k % every == 0) progress(static_cast<double>(k) / static_cast<double>(path.size()));
   }
-  // d(T + U)/dt: three-point second-order differences on the (possibly uneven) time grid.
-  const std::size_t n = out.size();
-  auto E = [&](std::size_t i) { return out[i].energy; };
-  auto T = [&](std::size_t i) { return out[i].path.t; };
-  auto deriv = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t at) {
-    // Derivative at T(at) of the parabola through (T(a), E(a)), (T(b), E(b)), (T(c), E(c)).
-    const double ta = T(a), tb = T(b), tc = T(c), t = T(at);
-    return E(a) * ((t - tb) + (t - tc)) / ((ta - tb) * (ta - tc)) +
-           E(b) * ((t - ta) + (t - tc)) / ((tb - ta) * (tb - tc)) +
-           E(c) * ((t - ta) + (t - tb)) / ((tc - ta) * (tc - tb));
-  };
-  if (n >= 3) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t a = k == 0 ? 0 : (k == n - 1 ? n - 3 : k - 1);
-      out[k].energy_rate = deriv(a, a + 1, a + 2, k);
-      out[k].power_residual = out[k].power_actuators + out[k].power_tool - out[k].energy_rate;
-    }
+  // d(T + U)/dt: three-point second-order differences on the (possibly uneven) time grid
+  std::vector<double> times, energies;
+  for (const auto& sample : out) {
+    times.push_back(sample.path.t);
+    energies.push_back(sample.energy);
+  }
+  const std::vector<double> rates = three_point_rates(times, energies);
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    out[i].energy_rate = rates[i];
+    out[i].power_residual = out[i].power_actuators + out[i].power_tool - out[i].energy_rate;
   }
   if (progress) progress(1.0);
   return out;

@@ -2,36 +2,15 @@
 // actuator_values) allocates nothing once the workspaces are sized.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/registry.hpp"
+#include "support/allocation_counter.hpp"
 
-// GCC pairs the builtin new with our free() after inlining and warns; the pair is ours.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_allocs{0};
+auto& g_armed = pkm::test::alloc::armed;
+auto& g_allocs = pkm::test::alloc::count;
 }  // namespace
-void* operator new(std::size_t n) {
-  if (g_armed) ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  if (g_armed) ++g_allocs;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace pkm;
 namespace mech = pkm::mechanism;

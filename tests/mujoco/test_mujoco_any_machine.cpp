@@ -22,6 +22,7 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/mjcf.hpp"
 #include "pkm/machines/registry.hpp"
+#include "load_mjcf.hpp"
 #include "support/tolerances.hpp"
 
 namespace {
@@ -37,18 +38,7 @@ struct Mj {
   mjModel* m = nullptr;
   mjData* d = nullptr;
   explicit Mj(const std::string& xml) {
-    static int counter = 0;
-    const auto path = std::filesystem::path(::testing::TempDir()) /
-                      ("pkm_any_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".xml");
-    {
-      std::ofstream f(path);
-      f << xml;
-    }
-    char err[2000] = "";
-    m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
-    std::filesystem::remove(path);
-    if (!m) throw std::runtime_error(std::string("mj_loadXML failed: ") + err + "\n" + xml);
-    m->opt.jacobian = mjJAC_DENSE;
+    m = test::load_mjcf(xml);
     d = mj_makeData(m);
   }
   ~Mj() {

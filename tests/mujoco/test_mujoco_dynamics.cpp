@@ -25,6 +25,7 @@
 #include "pkm/core/units.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/ptt3_2r/mjcf.hpp"
+#include "load_mjcf.hpp"
 #include "support/near.hpp"
 #include "support/tolerances.hpp"
 
@@ -42,17 +43,7 @@ class MjMachine {
  public:
   explicit MjMachine(const Model& pm, const MjcfOptions& opt = {}) : MjMachine(to_mjcf(pm, opt)) {}
   explicit MjMachine(const std::string& xml) {
-    const auto path = std::filesystem::path(::testing::TempDir()) /
-                      ("pkm_3ptt2r_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".xml");
-    {
-      std::ofstream f(path);
-      f << xml;
-    }
-    char err[2000] = "";
-    m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
-    std::filesystem::remove(path);
-    if (!m) throw std::runtime_error(std::string("mj_loadXML failed: ") + err + "\n" + xml);
-    m->opt.jacobian = mjJAC_DENSE;  // efc_J dense nefc x nv (nv = 23 is below the 'auto' switch anyway)
+    m = test::load_mjcf(xml);
     d = mj_makeData(m);
     nv = m->nv;
     for (int i = 0; i < 3; ++i) {
@@ -124,9 +115,6 @@ class MjMachine {
   std::vector<int> dep;                       ///< dependent dofs: slides and link hinges (15)
   std::vector<int> site_end, site_joint;      ///< per connect: site on the link end, site on the platform
   int free_qpos = 0, free_dof = 0, c_dof = 0, a_dof = 0, tip_site = 0, h2_body = 0;
-
- private:
-  static inline int counter_ = 0;
 };
 
 /// A MuJoCo state closed by MuJoCo's own constraints, and what MuJoCo says about it.
