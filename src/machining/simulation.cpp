@@ -74,17 +74,7 @@ std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
     s.power_tool = s.force.total.dot(s.tool.v_tip);
     if (progress && k % every == 0) progress(static_cast<double>(k) / static_cast<double>(path.size()));
   }
-  // d(T + U)/dt: three-point second-order differences on the (possibly uneven) time grid
-  std::vector<double> times, energies;
-  for (const auto& sample : out) {
-    times.push_back(sample.path.t);
-    energies.push_back(sample.energy);
-  }
-  const std::vector<double> rates = three_point_rates(times, energies);
-  for (std::size_t i = 0; i < rates.size(); ++i) {
-    out[i].energy_rate = rates[i];
-    out[i].power_residual = out[i].power_actuators + out[i].power_tool - out[i].energy_rate;
-  }
+  set_power_balance(out);  // d(T + U)/dt by three-point differences, and the residual
   if (progress) progress(1.0);
   return out;
 }

@@ -26,4 +26,20 @@ inline std::vector<double> three_point_rates(const std::vector<double>& t, const
   return r;
 }
 
+/// Sets every sample's energy_rate (d(T + U)/dt) and power_residual (power_actuators +
+/// power_tool - energy_rate) from the samples' path.t and energy (any sample type with those fields).
+template <class Sample>
+void set_power_balance(std::vector<Sample>& samples) {
+  std::vector<double> times, energies;
+  for (const auto& s : samples) {
+    times.push_back(s.path.t);
+    energies.push_back(s.energy);
+  }
+  const std::vector<double> rates = three_point_rates(times, energies);
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    samples[i].energy_rate = rates[i];
+    samples[i].power_residual = samples[i].power_actuators + samples[i].power_tool - samples[i].energy_rate;
+  }
+}
+
 }  // namespace pkm::machining
