@@ -2,9 +2,10 @@
 #   PKM_FUZZ=ON (clang):  fuzz_<harness>, libFuzzer programs (scripts/fuzz.sh runs them)
 #   PKM_BUILD_TESTS=ON:   fuzz_<harness>_corpus, the same entry point over fuzz/corpus/<harness>/
 #                         through fuzz/corpus_driver.cpp, as CTest fuzz.corpus.<harness>
-set(PKM_FUZZ_HARNESSES format1 expression dedicated states_csv cli_args)
+set(PKM_FUZZ_HARNESSES format1 expression dedicated states_csv table_csv cli_args)
 set(PKM_APPS ${CMAKE_SOURCE_DIR}/apps/pkm)
 set(fuzz_extra_states_csv ${PKM_APPS}/states_csv.cpp)
+set(fuzz_extra_table_csv ${PKM_APPS}/table_csv.cpp)
 set(fuzz_extra_cli_args ${PKM_APPS}/common.cpp ${PKM_APPS}/machine_args.cpp)
 
 function(pkm_fuzz_target target harness)

@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
-all=(format1 expression dedicated states_csv cli_args)
+all=(format1 expression dedicated states_csv table_csv cli_args)
 harnesses=("$@")
 [ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
 if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
@@ -31,6 +31,7 @@ max_len() {
   case "$1" in
     format1 | dedicated) echo 16384 ;;
     states_csv) echo 4096 ;;
+    table_csv) echo 4096 ;;
     *) echo 1024 ;;
   esac
 }
