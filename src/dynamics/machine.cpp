@@ -131,7 +131,7 @@ void reset(const Machine& m, const MachineModel& model, const PoseData& d, Works
   ws.qdd_bias.setZero(k);
   ws.Mb.setZero(k);
   ws.Ja_scaled.setZero(k, k);
-  ws.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
+  // ws.lu sizes itself at its first compute() (assigning a new one would copy its unset members)
   ws.row_scale.setOnes(k);
   ws.col_scale.setOnes(k);
   const double L = mechanism::machine_size(m);

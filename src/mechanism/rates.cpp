@@ -117,7 +117,6 @@ void reset_rates(const Machine& m, const PoseData& d, Rates& r) {
   r.head_xi_dot.setZero(6, nh);
   r.u_dot_bias.setZero(r.n_theta);
   w->N.setZero(w->n_free, w->n_free);
-  w->ldlt = Eigen::LDLT<Rates::Work::Small>(w->n_free);
   w->b.setZero(w->n_free);
   w->rho_free.setZero(w->n_free);
   w->beta.setZero(6, static_cast<Eigen::Index>(nl));
