@@ -6,6 +6,8 @@
 source "$(dirname "$0")/lib.bash"
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 N=1000000
+# a sanitizer build runs the generic dynamics about 50 times slower: 10^5 rows (still two chunks)
+if ldd "$PKM" 2>/dev/null | grep -q 'lib[at]san'; then N=100000; fi
 # Peak RSS bound, kB. Measured 2026-12-15 (docs/bounded-resources.md): 46.5 MB for 10^5 rows,
 # 46.8 MB for 10^6 and 10^7 (8.4 MB of it for 3 rows: the chunk costs ~38 MB); before streaming
 # 10^6 rows took 491 MB. The bound is 20 % above: 16 B kept per row would already exceed it.
