@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <regex>
 #include <fstream>
 #include <iterator>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "pkm/dynamics/machine.hpp"
+#include "pkm/io/machine_format1.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
@@ -576,4 +578,73 @@ TEST(MachineDynamics, ADedicated3Ptt2RFileMeansTheSameMachineThroughTheGenericPa
   mech::PoseData d;
   mech::reset_to_home(m, d);
   EXPECT_EQ(mech::close_loops(m, {0, 0, 700, 0, 0}, d), PoseStatus::limit) << d.message;
+}
+
+namespace {
+/// A twist about O in the rank tests' scaled form: [(v + w x c) / L; w].
+Vec6 scaled(const Vec6& t, const Vec3& c, double L) {
+  Vec6 s;
+  s << (t.head<3>() + t.tail<3>().cross(c)) / L, t.tail<3>();
+  return s;
+}
+}  // namespace
+
+TEST(MachineRates, AnIdleSpinTakesTheMinimumNormRatesAndTheLoopsStayClosed) {
+  // The Hexaglide with P-S-S legs (its U joints made balls): each leg has 7 freedoms of rank 6,
+  // the spin of the rod about its axis is idle (the eigenvector path of the rates). Every limb's
+  // velocity and acceleration closure holds for the rates found (round-off: measured 3.4e-15),
+  // and the idle spin's rates are the minimum-norm ones (orthogonal to the spin's null
+  // direction: 1.9e-16).
+  std::ifstream in(std::string(PKM_SOURCE_DIR) + "/machines/hexaglide.yaml");
+  std::string text, line;
+  const std::regex u(R"(type: U, at: (\[[^\]]*\]), axes: .*\}$)");
+  while (std::getline(in, line)) text += std::regex_replace(line, u, "type: S, at: $1}") + "\n";
+  ASSERT_EQ(text.find("type: U"), std::string::npos);
+  const mech::Machine m = io::parse_format1(text, "hexaglide-pss.yaml");
+  std::mt19937 g(41);
+  double worst_v = 0, worst_a = 0, worst_null = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    const std::vector<double> x0 = pose_in(m, g, 0.3);
+    close_at(m, x0, d);
+    const double L = mech::machine_size(m);
+    const Eigen::VectorXd xd = random_rates(m, g, 0.2 * L, 0.5), xdd = random_rates(m, g, 0.5 * L, 1.0);
+    mech::Rates r;
+    mech::reset_rates(m, d, r);
+    mech::velocity_map(m, d, r);
+    mech::acceleration_bias(m, d, xd.data(), r);
+    const Eigen::VectorXd ud = r.U * xdd + r.u_dot_bias;
+    const Vec6 V = r.platform * xd, A = r.platform * xdd + r.platform_acc_bias;
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+      const int f0 = r.freedom_start[static_cast<std::size_t>(r.joint_start[i])];
+      const int nf = static_cast<int>(d.q[i].size());
+      Vec6 v = Vec6::Zero(), a = Vec6::Zero();
+      for (int f = f0; f < f0 + nf; ++f) {
+        v += r.xi.col(f) * r.u(f);
+        a += r.xi.col(f) * ud(f) + r.xi_dot.col(f) * r.u(f);
+      }
+      const Vec6 sv = scaled(v - V, d.p, L), sa = scaled(a - A, d.p, L);
+      worst_v = std::max(worst_v, sv.norm() / scaled(V, d.p, L).norm());
+      worst_a = std::max(worst_a, sa.norm() / scaled(A, d.p, L).norm());
+      // the idle direction: rates n with sum xi_f n_f = 0; the minimum-norm u has no part along it
+      Eigen::MatrixXd W(6, nf);
+      for (int f = 0; f < nf; ++f) W.col(f) = scaled(r.xi.col(f0 + f), d.p, L);
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(W);
+      ASSERT_EQ(lu.kernel().cols(), 1) << "leg " << i << ": one idle freedom";
+      Eigen::VectorXd n = lu.kernel().col(0);
+      Eigen::VectorXd us = r.u.segment(f0, nf);
+      for (int f = 0; f < nf; ++f)
+        if (m.limbs[i].joints[0].type == mech::JointType::P && f == 0) {
+          n(f) /= L;  // the slider's rate in machine lengths, as the minimum norm weighs it
+          us(f) /= L;
+        }
+      worst_null = std::max(worst_null, std::abs(n.normalized().dot(us)) / us.norm());
+    }
+  }
+  std::printf("idle spin: velocity closure %.2g, acceleration closure %.2g, along the idle direction %.2g\n", worst_v, worst_a,
+              worst_null);
+  EXPECT_LT(worst_v, 1e3 * test::tol::eps);
+  EXPECT_LT(worst_a, 1e3 * test::tol::eps);
+  EXPECT_LT(worst_null, 1e3 * test::tol::eps);
 }
