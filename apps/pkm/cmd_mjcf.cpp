@@ -1,14 +1,14 @@
-// pkm mjcf: a machine with masses written as a MuJoCo model, to open in MuJoCo's `simulate`
-// viewer: any format-1 machine (io/mjcf.hpp, assembled at home), or the 3PTT-2R's dedicated model
-// (built-in name or dedicated file, assembled at --reference).
+// pkm mjcf: a machine with masses written as a MuJoCo model (io/mjcf.hpp), to open in MuJoCo's
+// `simulate` viewer: assembled at home, with an optional keyframe at a pose (--pose, or the
+// 3PTT-2R's older --reference).
 #include <fmt/format.h>
 
 #include "command.hpp"
 #include "common.hpp"
 #include "machine_args.hpp"
+#include "machining_output.hpp"
 #include "pkm/io/mjcf.hpp"
 #include "pkm/io/output.hpp"
-#include "pkm/machines/ptt3_2r/mjcf.hpp"
 
 namespace pkm::cli {
 namespace {
@@ -22,23 +22,22 @@ struct Options {
 
 void run(const Options& o) {
   const auto resolved = resolve_machine(o.machine);
-  if (!resolved.ptt3_2r) {  // any format-1 machine with masses
-    if (!o.reference.empty())
-      throw InvalidInput("--reference: only for the 3PTT-2R's dedicated model; a format-1 machine is written at home");
-    io::MjcfOptions opt;
-    opt.visuals = !o.no_visuals;
-    io::atomic_write(o.out, io::to_mjcf(resolved.machine, opt));
-    fmt::print("wrote {} ({}: MJCF, SI units, assembled at home, loops closed by welds; open it with MuJoCo's simulate viewer)\n",
-               o.out, resolved.machine.name);
-    return;
-  }
-  const auto& model = *resolved.ptt3_2r;
-  const auto r = parse_list("--reference", o.reference.empty() ? "0,0,500,0,0" : o.reference, 5);
-  machines::ptt3_2r::MjcfOptions opt;
-  for (int i = 0; i < 5; ++i) opt.reference(i) = r[static_cast<std::size_t>(i)];
+  const auto& m = resolved.machine;
+  io::MjcfOptions opt;
   opt.visuals = !o.no_visuals;
-  io::atomic_write(o.out, machines::ptt3_2r::to_mjcf(model, opt));
-  fmt::print("wrote {} (MJCF, SI units; open it with MuJoCo's simulate viewer)\n", o.out);
+  if (!o.reference.empty()) {
+    if (!o.machine.pose.empty()) throw InvalidInput("give --pose or --reference, not both");
+    if (!has_seed001_layout(m))
+      throw InvalidInput("--reference x,y,z,th1,th2 (mm, rad) is the 3PTT-2R's form; give --pose name=value,... (mm, deg)");
+    const auto r = parse_list("--reference", o.reference, 5);  // x, y, z (mm), th1, th2 (rad): the task order
+    opt.keyframe.assign(r.begin(), r.end());
+  } else if (!o.machine.pose.empty()) {
+    opt.keyframe = task_values(m, o.machine);
+  }
+  io::atomic_write(o.out, io::to_mjcf(m, opt));
+  fmt::print("wrote {} ({}: MJCF, SI units, assembled at home{}, loops closed by welds; open it with MuJoCo's simulate "
+             "viewer)\n",
+             o.out, m.name, opt.keyframe.empty() ? "" : ", keyframe 'reference' at the pose");
 }
 
 const Command reg([](CLI::App& app) {
@@ -47,8 +46,10 @@ const Command reg([](CLI::App& app) {
       "mjcf", "Write a machine with masses as a MuJoCo model (MJCF) with loop-closing equality constraints");
   add_machine_flags(sub, opt->machine, "", false);
   sub->add_option("--out", opt->out, "output .xml file")->required();
+  sub->add_option("--pose", opt->machine.pose,
+                  "a pose written as the keyframe 'reference' (every task coordinate: name=value,..., mm and deg)");
   sub->add_option("--reference", opt->reference,
-                  "3PTT-2R dedicated model only: assembly pose x,y,z (mm),th1,th2 (rad), default 0,0,500,0,0");
+                  "the 3PTT-2R's older form of --pose: x,y,z (mm),th1,th2 (rad)");
   sub->add_flag("--no-visuals", opt->no_visuals, "no visual geoms");
   sub->callback([opt] { run(*opt); });
 });

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <iterator>
 
@@ -152,7 +154,37 @@ std::string to_mjcf(const mech::Machine& m, const MjcfOptions& o) {
       fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
     }
   for (const auto& J : m.head.joints) fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
-  x += "  </actuator>\n</mujoco>\n";
+  x += "  </actuator>\n";
+  if (!o.keyframe.empty()) {  // MuJoCo's qpos at the pose: the tree's joints in the order written
+    const mech::PoseData d = mech::solve_pose(m, o.keyframe);
+    std::string q;
+    auto add = [&](double v) { fmt::format_to(std::back_inserter(q), "{}{:.17g}", q.empty() ? "" : " ", v); };
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+      std::size_t f = 0;
+      for (const auto& J : m.limbs[i].joints) {
+        const double* v = &d.q[i][f];
+        if (J.type == mech::JointType::S) {
+          const Vec3 sv(v[0], v[1], v[2]);
+          const Eigen::Quaterniond qq(sv.norm() > 0 ? Mat3(Eigen::AngleAxisd(sv.norm(), sv.normalized())) : Mat3::Identity());
+          add(qq.w()), add(qq.x()), add(qq.y()), add(qq.z());
+        } else {
+          for (int k = 0; k < mech::freedoms(J.type); ++k) {
+            const bool slide = J.type == mech::JointType::P || (J.type == mech::JointType::C && k == 1);
+            add(v[k] * (slide ? kM : 1.0));
+          }
+        }
+        f += static_cast<std::size_t>(mech::freedoms(J.type));
+      }
+    }
+    const Mat3 R = d.R * mech::platform_rotation(m, m.home.tail<3>()).transpose();  // the platform's motion from home
+    const Vec3 t = d.p - R * m.home.head<3>();
+    const Eigen::Quaterniond qp(R);
+    add(t.x() * kM), add(t.y() * kM), add(t.z() * kM), add(qp.w()), add(qp.x()), add(qp.y()), add(qp.z());
+    for (std::size_t j = 0; j < m.head.joints.size(); ++j)
+      add(d.head[j] * (m.head.joints[j].type == mech::JointType::P ? kM : 1.0));
+    fmt::format_to(out, "  <keyframe>\n    <key name=\"reference\" qpos=\"{}\"/>\n  </keyframe>\n", q);
+  }
+  x += "</mujoco>\n";
   return x;
 }
 

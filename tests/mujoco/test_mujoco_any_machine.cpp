@@ -232,3 +232,26 @@ TEST(MujocoAnyMachine, GalleryMachinesWithMassesGiveMuJoCosEfforts) {
 TEST(MujocoAnyMachine, AMachineWithoutMassesIsRefused) {
   EXPECT_THROW(io::to_mjcf(machines::resolve("2upr-pru").machine), InvalidInput);
 }
+
+TEST(MujocoAnyMachine, TheReferenceKeyframeIsAClosedPose) {
+  // the keyframe written at a pose away from home: MuJoCo finds its welds satisfied there
+  for (const char* name : {"3ptt-2r", "stewart", "tricept"}) {
+    const mech::Machine m = machines::resolve(name).machine;
+    io::MjcfOptions opt;
+    opt.visuals = false;
+    for (const auto& t : m.task) {
+      const double home = t.pose_index >= 0 ? m.home(t.pose_index) : 0.0;
+      opt.keyframe.push_back(t.has_range ? home + 0.3 * (t.max - home) : home);
+    }
+    Mj mj(io::to_mjcf(m, opt));
+    ASSERT_EQ(mj.m->nkey, 1) << name;
+    mj_resetDataKeyframe(mj.m, mj.d, 0);
+    mj_fwdPosition(mj.m, mj.d);
+    const VecX pos = Eigen::Map<const VecX>(mj.d->efc_pos, mj.d->ne);
+    EXPECT_LT(pos.cwiseAbs().maxCoeff(), 1e3 * test::tol::eps * mech::machine_size(m) * kM) << name;
+    // and it is not home
+    double moved = 0;
+    for (int i = 0; i < mj.m->nq; ++i) moved = std::max(moved, std::abs(mj.d->qpos[i] - mj.m->qpos0[i]));
+    EXPECT_GT(moved, 1e-3) << name;
+  }
+}

@@ -20,6 +20,7 @@
 /// link `point_mass`) that MuJoCo needs to compile; no contacts, damping or friction; visual
 /// geoms only (spheres at the joints, capsules along the links), never colliding.
 #include <string>
+#include <vector>
 
 #include "pkm/mechanism/model.hpp"
 
@@ -30,9 +31,13 @@ struct MjcfOptions {
   double point_mass = 1e-9;     ///< kg (> 0): mass given to massless links
   double timestep = 1e-3;       ///< s, the viewer's integrator step
   bool visuals = true;          ///< spheres at the joints and capsules along the links
+  /// Task values (internal units, Machine::task order) of a pose written as the keyframe
+  /// `reference` (MuJoCo's qpos there, loops closed by pkm); empty: none.
+  std::vector<double> keyframe;
 };
 
-/// MJCF text of `m`. Throws InvalidInput (machine without masses, bad options).
+/// MJCF text of `m`. Throws InvalidInput (machine without masses, bad options) and PoseError when
+/// the keyframe's pose does not close (unreachable, singular, outside a joint's limits).
 std::string to_mjcf(const mechanism::Machine& m, const MjcfOptions& opt = {});
 
 /// MuJoCo's names of the joints that carry limb freedom f of joint `j` (for tests and users):
