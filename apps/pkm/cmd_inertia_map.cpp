@@ -124,8 +124,8 @@ void run(const Options& o) {
         es.compute(Ms, Eigen::EigenvaluesOnly);
         c.eig_min = es.eigenvalues()(0);
         c.eig_max = es.eigenvalues()(k - 1);
-        const dyn::ActuatorSpace as = dyn::actuator_space(model, ws);
-        for (int q = 0; q < na; ++q) drive[(i * nc + j) * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] = as.M(q, q);
+        dyn::actuator_inertia(ws);  // M_q into ws.Mq, no allocation per pose
+        for (int q = 0; q < na; ++q) drive[(i * nc + j) * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] = ws.Mq(q, q);
       }
       const std::size_t dn = ++done;
       if (tty && (dn % 4 == 0 || dn == nr)) {
@@ -148,6 +148,10 @@ void run(const Options& o) {
                                      m.name, m.task[ia].name, av[p / nc] / task_scale(m, ia), task_unit(m, ia), m.task[ib].name,
                                      bv[p % nc] / task_scale(m, ib), task_unit(m, ib)));
   }
+  // what the map holds fixed (the other task coordinates), for the figure titles and the summary
+  std::string fixed;
+  for (std::size_t t = 0; t < m.task.size(); ++t)
+    if (t != ia && t != ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
   // CSV: grid columns, coupling, eigenvalues, drive inertias, status
   const double sa = task_scale(m, ia), sb = task_scale(m, ib);
   auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
@@ -198,9 +202,6 @@ void run(const Options& o) {
       }
       return p;
     };
-    std::string fixed;
-    for (std::size_t t = 0; t < m.task.size(); ++t)
-      if (t != ia && t != ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
     st.value_label = "largest normalised coupling |M_ij|/sqrt(M_ii M_jj)";
     plot::heatmaps(out.path("coupling.png").string(), {panel(m.name + fixed, [&](std::size_t q) { return cells[q].coupling; })}, st);
     // the drives of the first actuator's kind, side by side on one scale
@@ -218,12 +219,7 @@ void run(const Options& o) {
   out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("inertia map of {} ({}) over {} x {}, {} x {} poses{}:\n", m.name, r.origin, m.task[ia].name, m.task[ib].name,
-             nr, nc, [&] {
-               std::string f;
-               for (std::size_t t = 0; t < m.task.size(); ++t)
-                 if (t != ia && t != ib) f += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
-               return f;
-             }());
+             nr, nc, fixed);
   std::size_t counts[5] = {0, 0, 0, 0, 0};
   for (const auto& c : cells) ++counts[static_cast<int>(c.status)];
   const std::string statuses = fmt::format("{} unreachable, {} singular, {} limit", counts[static_cast<int>(PoseStatus::unreachable)],

@@ -130,6 +130,9 @@ void reset(const Machine& m, const MachineModel& model, const PoseData& d, Works
   ws.rhs.setZero(k);
   ws.qdd_bias.setZero(k);
   ws.Mb.setZero(k);
+  ws.Ja_inv.setZero(k, k);
+  ws.MJ.setZero(k, k);
+  ws.Mq.setZero(k, k);
   ws.Ja_scaled.setZero(k, k);
   // ws.lu sizes itself at its first compute() (assigning a new one would copy its unset members)
   ws.row_scale.setOnes(k);
@@ -294,18 +297,24 @@ void efforts(const MachineModel& model, Workspace& ws, Efforts& out) {
   out.total = out.inertial + out.velocity + out.gravity + out.tool;
 }
 
+void actuator_inertia(Workspace& ws) {
+  // J_a^-1 = C (R J_a C)^-1 R, from the factorisation of the last task_terms()
+  ws.MJ.setZero();
+  ws.MJ.diagonal() = ws.row_scale;
+  ws.Ja_inv.noalias() = ws.lu.solve(ws.MJ);
+  ws.Ja_inv.array().colwise() *= ws.col_scale.array();
+  ws.MJ.noalias() = ws.terms.M * ws.Ja_inv;
+  ws.Mq.noalias() = ws.Ja_inv.transpose() * ws.MJ;
+}
+
 ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws) {
-  const int k = model.k;
-  // J_a^-1 = C (R J_a C)^-1 R
-  Eigen::MatrixXd inv = ws.lu.solve(Eigen::MatrixXd(ws.row_scale.asDiagonal()));
-  inv = ws.col_scale.asDiagonal() * inv;
+  actuator_inertia(ws);
   ActuatorSpace out;
-  out.M = inv.transpose() * ws.terms.M * inv;
+  out.M = ws.Mq;
   Efforts e;
   efforts(model, ws, e);
   out.Cqd = e.velocity;
   out.G = e.gravity;
-  (void)k;
   return out;
 }
 

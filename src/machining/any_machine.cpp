@@ -222,7 +222,8 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
       const auto& A = model.actuators[static_cast<std::size_t>(j)];
       if (A.freedom >= 0) a.q_ddot(j) += ws.rates.u_dot_bias(A.freedom);
     }
-    const Eigen::MatrixXd Mq = dyn::actuator_space(model, ws).M;  // in the actuator coordinates, as seed 001
+    dyn::actuator_inertia(ws);  // M_q: the coupling in the actuator coordinates, as seed 001
+    const Eigen::MatrixXd& Mq = ws.Mq;
     a.coupling = dyn::max_coupling(Mq);
     a.coupling_matrix = Mq;
     a.cross_force = Mq * a.q_ddot - Mq.diagonal().cwiseProduct(a.q_ddot);

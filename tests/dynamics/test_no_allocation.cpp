@@ -44,6 +44,7 @@ TEST(MachineDynamicsAllocation, NoAllocationPerTrajectoryPoint) {
       dyn::efforts(model, ws, e);
       long a3 = g_allocs;
       dyn::actuator_values(model, d, q);
+      dyn::actuator_inertia(ws);  // the inertia maps' per-pose M_q
       parts[0] += a1 - a0, parts[1] += a2 - a1, parts[2] += a3 - a2, parts[3] += g_allocs - a3;
       return true;
     };

@@ -90,6 +90,7 @@ struct Workspace {
   TaskTerms terms;
   Eigen::Matrix<double, 6, Eigen::Dynamic> T, MT, T_last;  ///< partial twists of a link, M_b T_b, of the last link
   Eigen::VectorXd x_dot, x_ddot, rhs, qdd_bias, Mb;
+  Eigen::MatrixXd Ja_inv, MJ, Mq;  ///< J_a^-1, M J_a^-1 and M_q = J_a^-T M J_a^-1 (actuator_inertia)
   Eigen::MatrixXd Ja_scaled;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd row_scale, col_scale;
@@ -122,6 +123,9 @@ struct ActuatorSpace {
   Eigen::VectorXd Cqd, G;
 };
 ActuatorSpace actuator_space(const MachineModel& model, Workspace& ws);
+
+/// M_q alone, into ws.Mq, without allocating (maps, trajectories): after task_terms().
+void actuator_inertia(Workspace& ws);
 
 /// The Coriolis-centrifugal matrix C(x, x_dot) of the task-space form from the Christoffel symbols
 /// of M (so that M_dot - 2 C is skew and C x_dot is the velocity-product force), at the closed pose
