@@ -50,13 +50,13 @@ void normals(const Vec3& u, Vec3& t1, Vec3& t2) {
 
 }  // namespace
 
-PoseStatus tool_inverse(const mech::Machine& m, const dyn::MachineModel& model, const ToolTarget& t, mech::PoseData& d,
+PoseStatus tool_inverse(const mech::Machine& m, const dyn::MachineModel& model, const Vec3& u_home, const ToolTarget& t,
+                        mech::PoseData& d,
                         dyn::Workspace& ws, std::vector<double>& x, Eigen::VectorXd& x_dot, Eigen::VectorXd& x_ddot,
                         std::string& message) {
   const int k = model.k;
   const int rows = t.orient ? 5 : 3;
   const double L = mech::machine_size(m);
-  const Vec3 u_home = tool_direction_home(m);
   Vec3 t1, t2;
   normals(t.u, t1, t2);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
@@ -185,6 +185,7 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
   std::vector<double> x;
   for (const auto& tc : m.task) x.push_back(tc.pose_index >= 0 ? m.home(tc.pose_index) : 0.0);
   std::string message;
+  const Vec3 u_home = tool_direction_home(m);  // constant: once, not per sample
   const std::size_t every = std::max<std::size_t>(1, path.size() / 100);
   for (std::size_t s = 0; s < path.size(); ++s) {
     AnySample& a = out[s];
@@ -206,7 +207,7 @@ std::vector<AnySample> simulate_any(const mech::Machine& m, const MachiningCase&
       a.tool.pref_xdd(tj) = ts.th_ddot(static_cast<Eigen::Index>(j));
     }
     a.force = cutting_force(mc.force, path[s].t, path[s].sigma, ts);
-    const PoseStatus st = tool_inverse(m, model, a.tool, d, ws, x, a.x_dot, a.x_ddot, message);
+    const PoseStatus st = tool_inverse(m, model, u_home, a.tool, d, ws, x, a.x_dot, a.x_ddot, message);
     if (st != PoseStatus::ok)
       throw PoseError(st, fmt::format("machining case '{}' on {} at t = {:.3f} s (tool tip ({:.2f}, {:.2f}, {:.2f}) mm): {}",
                                       mc.name, m.name, path[s].t, a.tool.p.x(), a.tool.p.y(), a.tool.p.z(), message));

@@ -41,8 +41,9 @@ ToolTarget target_of(const ToolState& ts, const Vec3& origin, bool orient);
 /// The task state (x mm/rad, x_dot, x_ddot) that puts the machine's tool on `t`, by Newton from
 /// the configuration in `d` and the task values in `x` (warm start; updated). Returns ok, or the
 /// status with `message` (unreachable when Newton does not converge: the tool pose is outside the
-/// workspace; the closure's status otherwise). Uses `ws` (sized by dynamics::reset).
-PoseStatus tool_inverse(const mechanism::Machine& m, const dynamics::MachineModel& model, const ToolTarget& t,
+/// workspace; the closure's status otherwise). Uses `ws` (sized by dynamics::reset); `u_home` is
+/// tool_direction_home(m), computed once by the caller.
+PoseStatus tool_inverse(const mechanism::Machine& m, const dynamics::MachineModel& model, const Vec3& u_home, const ToolTarget& t,
                         mechanism::PoseData& d, dynamics::Workspace& ws, std::vector<double>& x,
                         Eigen::VectorXd& x_dot, Eigen::VectorXd& x_ddot, std::string& message);
 
