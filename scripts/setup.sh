@@ -15,7 +15,9 @@ packages=(
   libplplot-dev plplot-driver-cairo   # figures (pngcairo / svgcairo)
   calculix-ccx gmsh    # finite-element solver and mesher (pkm fe-check)
   libmujoco-dev        # independent multibody check of the 3PTT-2R dynamics (tests)
-  python3-numpy        # the NumPy baseline of the speed comparison (bench/)
+  python3-numpy        # the NumPy baseline of the speed comparison (bench/); reads .npy maps back (tests)
+  libhdf5-dev          # HDF5 output of maps and tables (--format hdf5)
+  hdf5-tools python3-h5py   # independent readers of the HDF5 output (tests: h5dump, h5py)
 )
 
 missing=()
