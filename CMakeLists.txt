@@ -26,6 +26,7 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot plplot-c++)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)   # HDF5 output of maps (--format hdf5), libhdf5-dev
 
 add_library(pkm_warnings INTERFACE)
 target_compile_options(pkm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -86,7 +87,7 @@ add_library(pkm::pkm ALIAS pkm)
 target_include_directories(pkm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pkm PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::PLPLOT
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::PLPLOT PkgConfig::HDF5
                       $<BUILD_INTERFACE:pkm_warnings>)
 target_compile_definitions(pkm PRIVATE PKM_CCX_DEFAULT="ccx" PKM_GMSH_DEFAULT="gmsh")
 # A sanitized library (PKM_SANITIZE, or -fsanitize=... given in CMAKE_CXX_FLAGS by an outside
@@ -119,6 +120,7 @@ file(GLOB PKM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/pkm/*.cpp)
 add_executable(pkm_cli ${PKM_APP_SOURCES})
 set_target_properties(pkm_cli PROPERTIES OUTPUT_NAME pkm)
 target_link_libraries(pkm_cli PRIVATE pkm::pkm CLI11::CLI11 nlohmann_json::nlohmann_json pkm_warnings)
+target_compile_definitions(pkm_cli PRIVATE PKM_VERSION="${PROJECT_VERSION}")
 
 if(PKM_WITH_MUJOCO)
   find_library(MUJOCO_LIB NAMES mujoco)

@@ -16,6 +16,7 @@
 #include "pkm/core/interrupt.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/dynamics/machine.hpp"
+#include "pkm/io/grid.hpp"
 #include "pkm/io/output.hpp"
 #include "pkm/plot/heatmap.hpp"
 
@@ -28,7 +29,7 @@ namespace dyn = pkm::dynamics;
 struct Options {
   MachineArgs machine;
   std::vector<std::string> grid;
-  std::string out;
+  std::string out, format = "csv";
   bool no_figures = false;
   bool force = false;
 };
@@ -62,6 +63,8 @@ void run(const Options& o) {
   est.outer_values = av;
   est.inner_values = bv;
   est.figures = !o.no_figures;
+  const io::Formats formats = io::parse_formats(o.format);
+  est.formats = formats;
   check_map_budget(estimate_vsi_maps(est), o.force, "inertia-map");
   install_interrupt_handlers();
   io::StagedDir out(o.out);
@@ -156,35 +159,48 @@ void run(const Options& o) {
   const double sa = task_scale(m, ia), sb = task_scale(m, ib);
   auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
   auto drive_scale = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? units::kg_m2 : units::kg; };
-  std::string csv = fmt::format("{}_{},{}_{},coupling,M_min_kg,M_max_kg", m.task[ia].name, task_unit(m, ia), m.task[ib].name,
-                                task_unit(m, ib));
-  for (int q = 0; q < na; ++q) csv += fmt::format(",{}_inertia_{}", model.actuators[static_cast<std::size_t>(q)].name, drive_unit(q));
-  csv += ",status\n";
+  // the grid in every requested form: coordinates, coupling, eigenvalues, drive inertias, status
+  io::GridData g;
+  auto grid_axis = [&](std::size_t t, const std::vector<double>& v) {
+    io::GridAxis x{m.task[t].name, task_unit(m, t), {}};
+    for (double e : v) x.values.push_back(io::round_significant(e / task_scale(m, t)));
+    return x;
+  };
+  g.axes = {grid_axis(ia, av), grid_axis(ib, bv)};
+  g.fields.push_back({"coupling", "1", "largest normalised off-diagonal entry |M_ij|/sqrt(M_ii M_jj) of M(x)", {}});
+  g.fields.push_back({"M_min_kg", "kg", "smallest eigenvalue of M(x), angular coordinates per machine size", {}});
+  g.fields.push_back({"M_max_kg", "kg", "largest eigenvalue of M(x), angular coordinates per machine size", {}});
+  for (int q = 0; q < na; ++q)
+    g.fields.push_back({fmt::format("{}_inertia_{}", model.actuators[static_cast<std::size_t>(q)].name, drive_unit(q)),
+                        drive_unit(q) == std::string("kg") ? "kg" : "kg*m^2",
+                        "inertia felt by the drive: diagonal entry of the actuator-space M_q", {}});
+  for (auto& f : g.fields) f.values.assign(n, std::nan(""));
+  g.status.resize(n);
   std::size_t n_ok = 0;
   double cmax = -1, cmin = 2;
   std::size_t at_max = 0;
-  for (std::size_t i = 0; i < nr; ++i)
-    for (std::size_t j = 0; j < nc; ++j) {
-      const std::size_t p = i * nc + j;
-      const Cell& c = cells[p];
-      fmt::format_to(std::back_inserter(csv), "{:.10g},{:.10g}", av[i] / sa, bv[j] / sb);
-      if (c.status == PoseStatus::ok) {
-        ++n_ok;
-        if (c.coupling > cmax) {
-          cmax = c.coupling;
-          at_max = p;
-        }
-        cmin = std::min(cmin, c.coupling);
-        fmt::format_to(std::back_inserter(csv), ",{:.6g},{:.6g},{:.6g}", c.coupling, c.eig_min / units::kg, c.eig_max / units::kg);
-        for (int q = 0; q < na; ++q)
-          fmt::format_to(std::back_inserter(csv), ",{:.6g}", drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q));
-      } else {
-        csv += ",,,";
-        for (int q = 0; q < na; ++q) csv += ",";
-      }
-      fmt::format_to(std::back_inserter(csv), ",{}\n", to_string(c.status));
+  for (std::size_t p = 0; p < n; ++p) {
+    const Cell& c = cells[p];
+    g.status[p] = static_cast<std::uint8_t>(c.status);
+    if (c.status != PoseStatus::ok) continue;
+    ++n_ok;
+    if (c.coupling > cmax) {
+      cmax = c.coupling;
+      at_max = p;
     }
-  out.write("inertia.csv", csv);
+    cmin = std::min(cmin, c.coupling);
+    g.fields[0].values[p] = c.coupling;
+    g.fields[1].values[p] = c.eig_min / units::kg;
+    g.fields[2].values[p] = c.eig_max / units::kg;
+    for (int q = 0; q < na; ++q)
+      g.fields[3 + static_cast<std::size_t>(q)].values[p] =
+          drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q);
+  }
+  g.attributes = {{"machine", m.name},
+                  {"machine_source", r.origin},
+                  {"pose", fixed.empty() ? "(none fixed)" : fixed.substr(2)},
+                  {"software", "pkm " PKM_VERSION}};
+  io::write_grid(out.folder(), g, formats, "inertia", "inertia");
 
   if (!o.no_figures) {
     plot::HeatmapStyle st;
@@ -266,7 +282,10 @@ const Command reg([](CLI::App& app) {
                   "with angular coordinates per machine size; <actuator>_inertia_kg or _kg_m2: the diagonal of the "
                   "actuator-space M_q; status), coupling.png, drive_inertia.png")
       ->required();
-  sub->add_flag("--no-figures", opt->no_figures, "CSV only");
+  sub->add_flag("--no-figures", opt->no_figures, "no PNG figures (the data files only)");
+  sub->add_option("--format", opt->format,
+                  "csv (default), npy, hdf5, or a list such as csv,npy: inertia.csv; one <field>.npy per column "
+                  "(coupling.npy, M_min_kg.npy, ...) + status.npy + one <axis>.npy per coordinate; inertia.h5");
   sub->add_flag("--force", opt->force, "run a grid estimated to take more than an hour");
   sub->callback([opt] { run(*opt); });
 });

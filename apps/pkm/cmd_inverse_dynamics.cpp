@@ -16,6 +16,7 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/output.hpp"
 #include "pkm/io/text.hpp"
+#include "pkm/io/table.hpp"
 #include "states_csv.hpp"
 #include "table_csv.hpp"
 
@@ -32,7 +33,7 @@ constexpr const char* kWrenchNames[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
 
 struct Options {
   MachineArgs machine;
-  std::string states, out;
+  std::string states, out, format;
 };
 
 /// Where each input of a state is in a row of the table, and its factor to internal units.
@@ -116,14 +117,19 @@ Layout named_layout(const mech::Machine& m, const TableReader& table) {
   return L;
 }
 
-std::string out_header(const mech::Machine& m, const dyn::MachineModel& model, bool legacy) {
-  if (legacy) return "t,s1,s2,s3,F1,F2,F3,T_C,T_A";
-  (void)m;
-  std::string h = "t";
-  for (const auto& a : model.actuators) h += fmt::format(",{0},{0}_effort", a.name);
+/// The output columns (names as the CSV header; units for HDF5).
+std::vector<io::TableColumn> out_columns(const dyn::MachineModel& model, bool legacy) {
+  if (legacy)
+    return {{"t", "s"},  {"s1", "mm"}, {"s2", "mm"}, {"s3", "mm"},  {"F1", "N"},
+            {"F2", "N"}, {"F3", "N"},  {"T_C", "N*m"}, {"T_A", "N*m"}};
+  std::vector<io::TableColumn> c{{"t", "s"}};
+  for (const auto& a : model.actuators) {
+    c.push_back({a.name, a.angular ? "deg" : "mm"});
+    c.push_back({a.name + "_effort", a.angular ? "N*m" : "N"});
+  }
   for (const char* part : {"gravity", "inertial", "velocity", "tool"})
-    for (const auto& a : model.actuators) h += fmt::format(",{}_{}", a.name, part);
-  return h;
+    for (const auto& a : model.actuators) c.push_back({fmt::format("{}_{}", a.name, part), a.angular ? "N*m" : "N"});
+  return c;
 }
 
 /// Per-state results kept until the chunk is written.
@@ -153,8 +159,10 @@ void run(const Options& o) {
   std::vector<int> lines;
   std::vector<Result> res;
   std::vector<double> out_values;  // per state: actuator values (k), total, gravity, inertial, velocity, tool (5k)
-  std::string text;
-  std::optional<io::AtomicFile> out;  // opened with the first good chunk: a bad file writes nothing
+  std::vector<double> rows;           // the chunk's output rows, file units
+  const io::TableFormat format = io::table_format(o.format, o.out);
+  const auto columns = out_columns(model, lay.legacy);
+  std::optional<io::TableWriter> out;  // opened with the first good chunk: a bad file writes nothing
   double t_prev = 0, t_first = 0;
   bool have_prev = false;
   int prev_line = 0;
@@ -247,8 +255,7 @@ void run(const Options& o) {
       }
     }
     throw_if_interrupted();
-    text.clear();
-    if (!out) text = out_header(m, model, lay.legacy) + "\n";
+    rows.clear();
     for (std::size_t i = 0; i < lines.size(); ++i) {
       const double t = values[i * ncol + static_cast<std::size_t>(lay.t)];
       if (res[i].status == PoseStatus::ok && res[i].message == "overflow") {
@@ -269,22 +276,28 @@ void run(const Options& o) {
         eff_lo(a) = std::min(eff_lo(a), o6[k + a]);
         eff_hi(a) = std::max(eff_hi(a), o6[k + a]);
       }
-      fmt::format_to(std::back_inserter(text), "{:.10g}", t);
+      rows.push_back(t);
       auto effort_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::N_m : 1.0; };
       auto value_unit = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::deg : 1.0; };
       if (lay.legacy) {  // s1 s2 s3 (mm), F1 F2 F3 (N), T_C T_A (N m)
-        for (int a = 0; a < 3; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[a]);
-        for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[k + a] / effort_unit(a));
+        for (int a = 0; a < 3; ++a) rows.push_back(o6[a]);
+        for (int a = 0; a < k; ++a) rows.push_back(o6[k + a] / effort_unit(a));
       } else {
-        for (int a = 0; a < k; ++a)
-          fmt::format_to(std::back_inserter(text), ",{:.10g},{:.10g}", o6[a] / value_unit(a), o6[k + a] / effort_unit(a));
+        for (int a = 0; a < k; ++a) {
+          rows.push_back(o6[a] / value_unit(a));
+          rows.push_back(o6[k + a] / effort_unit(a));
+        }
         for (int part = 2; part < 6; ++part)
-          for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(text), ",{:.10g}", o6[part * k + a] / effort_unit(a));
+          for (int a = 0; a < k; ++a) rows.push_back(o6[part * k + a] / effort_unit(a));
       }
-      text += '\n';
     }
-    if (!out) out.emplace(o.out);
-    out->write(text);
+    if (!out)
+      out.emplace(o.out, columns, format,
+                  std::vector<std::pair<std::string, std::string>>{{"machine", m.name},
+                                                                   {"machine_source", resolved.origin},
+                                                                   {"states", o.states},
+                                                                   {"software", "pkm " PKM_VERSION}});
+    out->append(rows.data(), rows.size() / columns.size());
   }
   if (table.count() == 0) throw InvalidInput(fmt::format("{}: no states after the header", o.states));
   out->commit();
@@ -318,8 +331,11 @@ const Command reg([](CLI::App& app) {
                   "exerts on the tool at the tool tip (at o without a head), B's axes. The 3PTT-2R header " +
                       std::string(kStatesHeader) + " (mm, rad) is read too")
       ->required();
+  sub->add_option("--format", opt->format,
+                  "csv, npy (a structured array: np.load(f)['t']) or hdf5 (one dataset per column); default: from "
+                  "--out's extension (.npy, .h5 or .hdf5; otherwise CSV)");
   sub->add_option("--out", opt->out,
-                  "output CSV: t (s); per actuator <name> (mm or deg, offset applied) and <name>_effort (N or N m); then "
+                  "output table (CSV, or see --format): t (s); per actuator <name> (mm or deg, offset applied) and <name>_effort (N or N m); then "
                   "<name>_gravity, <name>_inertial, <name>_velocity, <name>_tool (N or N m) per actuator. With the "
                   "3PTT-2R header: t,s1,s2,s3,F1,F2,F3,T_C,T_A (s, mm, N, N m)")
       ->required();

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
       "3 pose unreachable, singular or outside a joint limit (or a solver failure), 4 fe-check disagrees beyond\n"
       "--tolerance, 130 interrupted (SIGINT; no output written)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "pkm 0.1.0");
+  app.set_version_flag("--version", "pkm " PKM_VERSION);
   for (auto& setup : pkm::cli::registry()) setup(app);
   // every name and path pkm takes is UTF-8 text (it ends up in messages and JSON)
   for (int i = 1; i < argc; ++i)

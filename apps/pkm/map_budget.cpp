@@ -22,6 +22,9 @@ MapEstimate estimate_vsi_maps(const VsiMapRequest& req) {
   const double total = e.poses_per_map * e.maps;
   e.bytes = e.poses_per_map * kMapBytesPerPose;
   if (req.figures) e.bytes += total * kFigureBytesPerPose + e.poses_per_map * kPlotBytesPerPose;
+  // npy, HDF5 and a volume's single CSV hold the whole grid (and a volume's CSV text) at once
+  if (req.formats.npy || req.formats.hdf5 || req.volume) e.bytes += total * kWholeGridBytesPerPose;
+  if (req.volume && req.formats.csv) e.bytes += total * (kMapBytesPerPose - 12);
   double limbs = 1, unknowns = 6;
   if (req.machine) {
     const auto& m = req.machine->machine;

@@ -33,6 +33,7 @@ inline constexpr double kAcceleratedSecondsPerPose = 0.6e-6;
 inline constexpr double kMapBytesPerPose = 8 + 4 + 2 * 45;
 inline constexpr double kFigureBytesPerPose = 8 + 1;  // per pose of every map
 inline constexpr double kPlotBytesPerPose = 8;        // per pose of the map being drawn
+inline constexpr double kWholeGridBytesPerPose = 2 * (8 + 1);  // per pose of every map: the npy/HDF5 grid and its copy
 
 // ---- limits ----
 inline constexpr double kMaxBytes = 2e9;       // refused outright: 2 GB

@@ -1,5 +1,6 @@
 #include "vsi_maps.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -8,7 +9,7 @@
 #include "machine_args.hpp"
 #include "pkm/core/interrupt.hpp"
 #include "pkm/core/units.hpp"
-#include "pkm/io/csv.hpp"
+#include "pkm/io/grid.hpp"
 #include "pkm/plot/heatmap.hpp"
 #include "pkm/workspace/vsi_map.hpp"
 
@@ -40,6 +41,41 @@ plot::HeatmapPanel panel(const workspace::Map2D& m, const std::string& title, do
 
 }  // namespace
 
+namespace {
+
+/// The grid's axis `t` of machine m: values converted to file units, last-bit noise rounded off.
+io::GridAxis axis(const mechanism::Machine& m, int t, const std::vector<double>& values) {
+  io::GridAxis a;
+  const auto tu = static_cast<std::size_t>(t);
+  a.name = m.task[tu].name;
+  a.unit = task_unit(m, tu);
+  const double s = task_scale(m, tu);
+  for (double v : values) a.values.push_back(io::round_significant(v / s));
+  return a;
+}
+
+io::GridField vsi_field() {
+  io::GridField f;
+  f.name = "vsi";
+  f.unit = "1/(N*mm)";
+  f.description = "virtual-work stiffness index kappa = 1/(W^T C W) at o (seed 000, eq. 28); NaN where status is not "
+                  "ok or ill-conditioned";
+  return f;
+}
+
+/// Up to `n` layer indices spread evenly over 0..nl-1, ends included.
+std::vector<std::size_t> spread(std::size_t nl, std::size_t n) {
+  std::vector<std::size_t> v;
+  if (nl <= n) {
+    for (std::size_t k = 0; k < nl; ++k) v.push_back(k);
+    return v;
+  }
+  for (std::size_t k = 0; k < n; ++k) v.push_back((k * (nl - 1) + (n - 1) / 2) / (n - 1));
+  return v;
+}
+
+}  // namespace
+
 std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapRequest& req,
                                           std::vector<workspace::Map2D>* maps_out) {
   require(req.machine != nullptr, "vsi map: no machine");
@@ -56,8 +92,25 @@ std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapReques
   std::vector<plot::HeatmapPanel> panels;
   const bool tty = stderr_is_tty();
   const bool layered = req.layer >= 0;
+  require(!req.volume || layered, "vsi map: a volume needs its third coordinate");
   const std::vector<double> layers = layered ? req.layer_values : std::vector<double>{0.0};
   const std::size_t nl = layers.size();
+  // the whole grid (layers first) for the binary forms and a volume's single CSV
+  const bool whole = req.formats.npy || req.formats.hdf5 || (req.volume && req.formats.csv);
+  io::GridData grid;
+  if (whole) {
+    if (layered) grid.axes.push_back(axis(m, req.layer, layers));
+    grid.axes.push_back(axis(m, req.outer, req.outer_values));
+    grid.axes.push_back(axis(m, req.inner, req.inner_values));
+    grid.fields.push_back(vsi_field());
+    grid.fields[0].name = req.prefix;
+    const std::size_t n = grid.size();
+    grid.fields[0].values.reserve(n);
+    grid.status.reserve(n);
+    grid.attributes = req.attributes;
+  }
+  // a volume draws up to six of its layers side by side (vsi_slices.png)
+  const auto drawn = req.volume ? spread(nl, 6) : std::vector<std::size_t>{};
   for (std::size_t il = 0; il < nl; ++il) {
     throw_if_interrupted();
     workspace::VsiMapRequest w;
@@ -107,10 +160,23 @@ std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapReques
         }
       }
     if (s.ok == 0) s.vsi_min = s.vsi_max = std::nan("");
-    s.csv = base + ".csv";
-    out.write(s.csv, io::map_csv(map, fmt::format("{}_{}", xname, task_unit(m, io_)),
-                                 fmt::format("{}_{}", yname, task_unit(m, ii)), "vsi", 1.0 / sx, 1.0 / sy));
-    if (req.figures) {
+    io::GridData layer_grid;
+    if (!req.volume && req.formats.csv) {
+      layer_grid.axes = {axis(m, req.outer, req.outer_values), axis(m, req.inner, req.inner_values)};
+      layer_grid.fields.push_back(vsi_field());
+      layer_grid.fields[0].values = map.value;
+      layer_grid.status.reserve(map.status.size());
+      for (auto c : map.status) layer_grid.status.push_back(static_cast<std::uint8_t>(c));
+      s.csv = base + ".csv";
+      io::write_grid_csv(out.path(s.csv), layer_grid);
+    }
+    if (whole) {
+      auto& v = grid.fields[0].values;
+      v.insert(v.end(), map.value.begin(), map.value.end());
+      for (auto c : map.status) grid.status.push_back(static_cast<std::uint8_t>(c));
+    }
+    const bool draw = req.figures && (!req.volume || std::find(drawn.begin(), drawn.end(), il) != drawn.end());
+    if (draw) {
       // the title names what the map holds fixed (the other task coordinates)
       std::vector<std::string> fixed;
       for (std::size_t t = 0; t < m.task.size(); ++t)
@@ -119,13 +185,19 @@ std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapReques
       std::string title = layered ? layer_text : m.name;
       for (const auto& f : fixed) title += ", " + f;
       auto p = panel(map, title + req.title, sx, sy);
-      plot::heatmaps(out.path(base + ".png").string(), std::vector<plot::HeatmapPanel>{p}, st);
+      if (!req.volume) plot::heatmaps(out.path(base + ".png").string(), std::vector<plot::HeatmapPanel>{p}, st);
       panels.push_back(std::move(p));
     }
     summaries.push_back(s);
     if (maps_out) maps_out->push_back(std::move(map));
   }
-  if (req.figures && nl > 1) plot::heatmaps(out.path(req.prefix + "_all.png").string(), panels, st);
+  if (req.figures && req.volume) plot::heatmaps(out.path(req.prefix + "_slices.png").string(), panels, st);
+  else if (req.figures && nl > 1) plot::heatmaps(out.path(req.prefix + "_all.png").string(), panels, st);
+  if (whole) {
+    io::Formats f = req.formats;
+    f.csv = req.volume && req.formats.csv;  // the layers of the 2-UPR-PRU form have their own CSV files
+    io::write_grid(out.folder(), grid, f, req.prefix, req.prefix, req.prefix == "vsi" ? "status" : req.prefix + "_status");
+  }
   return summaries;
 }
 

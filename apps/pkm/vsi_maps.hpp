@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "pkm/io/grid.hpp"
 #include "pkm/io/output.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/spatial/types.hpp"
@@ -21,6 +22,9 @@ struct VsiMapRequest {
   int layer = -1;                       // optional third task coordinate: one map per value
   std::vector<double> layer_values;     // internal units
   bool figures = true;
+  io::Formats formats;                  // csv (default), npy, hdf5
+  bool volume = false;                  // the layer is a third --grid: one CSV of rows, slice figures
+  std::vector<std::pair<std::string, std::string>> attributes;  // HDF5 root attributes (machine, pose, ...)
   std::string prefix = "vsi";  // files: <prefix>.csv/.png, or <prefix>_<layer><v>.csv/.png and <prefix>_all.png
   std::string title;           // figure title suffix (e.g. the wrench)
 };
@@ -32,11 +36,14 @@ struct VsiMapSummary {
   std::size_t ok = 0, unreachable = 0, singular = 0, ill_conditioned = 0, limit = 0;
   std::size_t total() const { return ok + unreachable + singular + ill_conditioned + limit; }
   double seconds = 0;
-  std::string csv;  // file name
+  std::string csv;  // file name (empty when no CSV is written or the map is a layer of a volume)
 };
 
-/// Computes every map (progress bar on stderr when it is a terminal) and stages the CSV files
-/// (header <outer>_<unit>,<inner>_<unit>,vsi,status) and, if asked, the PNGs into `out`.
+/// Computes every map (progress bar on stderr when it is a terminal) and stages into `out`, in
+/// the requested formats: CSV (header <outer>_<unit>,<inner>_<unit>,vsi,status; one file per
+/// layer of the 2-UPR-PRU form, one file with three coordinate columns for a volume), npy
+/// (<prefix>.npy over the grid, layers first; status.npy, uint8 PoseStatus codes; one 1-D
+/// <axis>.npy per coordinate, file units), HDF5 (<prefix>.h5) and, if asked, the PNGs.
 std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapRequest& req,
                                           std::vector<workspace::Map2D>* maps = nullptr);
 

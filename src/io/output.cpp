@@ -106,11 +106,26 @@ void AtomicFile::write(std::string_view text) {
     throw InvalidInput(fmt::format("writing {} failed (disk full?): {}", path_.string(), std::strerror(errno)));
 }
 
-void AtomicFile::commit() {
+void AtomicFile::rewrite(std::size_t offset, std::string_view text) {
   if (!f_) throw InvalidInput(fmt::format("writing {}: the file is already closed", path_.string()));
-  const bool ok = std::fflush(f_) == 0;
-  const bool closed = std::fclose(f_) == 0;
+  if (std::fseek(f_, static_cast<long>(offset), SEEK_SET) != 0 ||
+      std::fwrite(text.data(), 1, text.size(), f_) != text.size() || std::fseek(f_, 0, SEEK_END) != 0)
+    throw InvalidInput(fmt::format("writing {} failed: {}", path_.string(), std::strerror(errno)));
+}
+
+const fs::path& AtomicFile::hand_over() {
+  if (f_) std::fclose(f_);
   f_ = nullptr;
+  handed_over_ = true;
+  return tmp_;
+}
+
+void AtomicFile::commit() {
+  if (!f_ && !handed_over_) throw InvalidInput(fmt::format("writing {}: the file is already closed", path_.string()));
+  const bool ok = !f_ || std::fflush(f_) == 0;
+  const bool closed = !f_ || std::fclose(f_) == 0;
+  f_ = nullptr;
+  handed_over_ = false;
   if (!ok || !closed) throw InvalidInput(fmt::format("writing {} failed (disk full?)", path_.string()));
   std::error_code ec;
   fs::rename(tmp_, path_, ec);

@@ -72,7 +72,9 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   Stream s(file, w, style.height_px);
   set_viridis();
   pladv(0);
-  plschr(0, 0.9);
+  // PLplot's cairo text grows with the page width: wide figures of many panels scale it back
+  const double text = std::min(1.0, 1640.0 / w);
+  plschr(0, 0.9 * text);
   // margins in pixels, so one panel and many look alike
   const double left = 90.0 / w, right = 1.0 - 150.0 / w, gap = 70.0 / w;
   const double pw = (right - left - gap * (n - 1)) / n;
@@ -143,7 +145,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plmtex("r", 4.2, 0.5, 0.5, (style.log_scale ? "log#d10#u " + style.value_label : style.value_label).c_str());
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
-  plschr(0, 0.65);
+  plschr(0, 0.65 * text);
   plptex(right + 75.0 / w, 0.13, 1, 0, 0.5, "grey: unreachable");
   plptex(right + 75.0 / w, 0.09, 1, 0, 0.5, "black: singular");
   plptex(right + 75.0 / w, 0.05, 1, 0, 0.5, "orange: joint limit");

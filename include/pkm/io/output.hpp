@@ -28,12 +28,19 @@ class AtomicFile {
 
   /// Appends `text`. Throws InvalidInput if the write fails (disk full).
   void write(std::string_view text);
+  /// Overwrites bytes at `offset` (inside what is written) and goes back to the end: a header
+  /// whose counts are known only at the end (a .npy shape). Throws InvalidInput on failure.
+  void rewrite(std::size_t offset, std::string_view text);
+  /// Closes the stream and leaves the temporary file to a library that writes it by name (HDF5);
+  /// commit() still renames it, the destructor still removes it. Returns its path.
+  const std::filesystem::path& hand_over();
   /// Flushes, closes and renames the temporary file onto the path. Throws InvalidInput on failure.
   void commit();
 
  private:
   std::filesystem::path path_, tmp_;
   std::FILE* f_ = nullptr;
+  bool handed_over_ = false;
 };
 
 /// Removes the hidden temporaries `.<name>.pkm-tmp-<pid>-<n>` (files or folders) beside `path`
@@ -56,6 +63,8 @@ class StagedDir {
 
   /// Path inside the staging folder for output `name` (may contain sub-folders).
   std::filesystem::path path(const std::string& name);
+  /// The staging folder itself (files written into it are moved by commit()).
+  const std::filesystem::path& folder() const { return staging_; }
   /// Writes a text file into the staging folder.
   void write(const std::string& name, const std::string& content);
   /// Moves every staged file into final_dir (created if needed), replacing files of the

@@ -1,0 +1,16 @@
+#pragma once
+/// \file NumPy's `.npy` format (format 1.0), written
+/// without a library, little-endian: numpy.load reads it (https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pkm::io {
+
+/// The bytes of a `.npy` file holding `n` doubles (`<f8`) of C-order shape `shape`.
+std::string npy_bytes(const double* data, std::size_t n, const std::vector<std::size_t>& shape);
+/// The same for unsigned bytes (`|u1`).
+std::string npy_bytes(const std::uint8_t* data, std::size_t n, const std::vector<std::size_t>& shape);
+
+}  // namespace pkm::io
