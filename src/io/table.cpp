@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -106,17 +107,21 @@ TableWriter::~TableWriter() = default;
 void TableWriter::append(const double* rows, std::size_t n) {
   const std::size_t nc = columns_.size();
   if (format_ == TableFormat::csv) {
-    buffer_.resize(n * nc * 25 + 16);
-    char* p = buffer_.data();
-    for (std::size_t r = 0; r < n; ++r) {
-      for (std::size_t c = 0; c < nc; ++c) {
-        if (c) *p++ = ',';
-        const double v = rows[r * nc + c];
-        if (!std::isnan(v)) p = std::to_chars(p, p + 24, v).ptr;
+    // in blocks of rows: the text buffer stays small whatever the chunk
+    constexpr std::size_t kRows = 2048;
+    buffer_.resize(std::min(n, kRows) * nc * 25 + 16);
+    for (std::size_t r0 = 0; r0 < n; r0 += kRows) {
+      char* p = buffer_.data();
+      for (std::size_t r = r0; r < std::min(n, r0 + kRows); ++r) {
+        for (std::size_t c = 0; c < nc; ++c) {
+          if (c) *p++ = ',';
+          const double v = rows[r * nc + c];
+          if (!std::isnan(v)) p = std::to_chars(p, p + 24, v).ptr;
+        }
+        *p++ = '\n';
       }
-      *p++ = '\n';
+      file_.write(std::string_view(buffer_.data(), static_cast<std::size_t>(p - buffer_.data())));
     }
-    file_.write(std::string_view(buffer_.data(), static_cast<std::size_t>(p - buffer_.data())));
   } else if (format_ == TableFormat::npy) {
     // records of float64 fields, little-endian, packed: the row-major values themselves
     static_assert(sizeof(double) == 8);

@@ -55,7 +55,7 @@ head -1 "$TMP/map2/vsi.csv" | grep -qx 'z_mm,a_deg,vsi,status' || { echo "FAIL: 
 [ -e "$TMP/map2/vsi.png" ] && { echo "FAIL: --no-figures wrote a PNG"; fails=$((fails+1)); }
 expect_exit 2 "'q' is not a task coordinate" "$PKM" vsi-map --machine "$DEMO" --grid q=0:1:3 --grid a=-1:1:3 --pose z=320 --wrench 0,0,1,0,0,0 --out "$TMP/m3"
 expect_absent "$TMP/m3"
-expect_exit 2 'give exactly two' "$PKM" vsi-map --machine "$DEMO" --grid a=-1:1:3 --pose z=320,b=0 --wrench 0,0,1,0,0,0 --out "$TMP/m4"
+expect_exit 2 'give two (a map) or three (a volume)' "$PKM" vsi-map --machine "$DEMO" --grid a=-1:1:3 --pose z=320,b=0 --wrench 0,0,1,0,0,0 --out "$TMP/m4"
 expect_absent "$TMP/m4"
 # the older 2-UPR-PRU flags on the format-1 2-UPR-PRU file (generic path) and the built-in name (kernel)
 expect_exit 0 'vsi_z400.csv' "$PKM" vsi-map --machine "$SRC/machines/2upr-pru.yaml" --z 400 --beta -10:10:3 --gamma -10:10:3 --wrench 0,0,1,0,0,0 --out "$TMP/m5" --no-figures

@@ -124,7 +124,7 @@ TEST(Grid, ThreeAxesRunTheLastFastest) {
   EXPECT_EQ(line, "z_mm,a_deg,b_deg,f,status");
   std::getline(in, line);
   EXPECT_EQ(line, "1,3,5,0,ok");
-  for (int k = 0; k < 5; ++k) std::getline(in, line);
+  for (int k = 0; k < 6; ++k) std::getline(in, line);
   EXPECT_EQ(line, "2,3,5,6,ok");
   for (int k = 0; k < 5; ++k) std::getline(in, line);
   EXPECT_EQ(line, "2,4,7,11,ok");
