@@ -59,20 +59,7 @@ void write_dataset(hid_t file, const std::filesystem::path& path, const std::str
   const auto d = dims(shape);
   Handle space(H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  std::size_t n = 1;
-  for (auto x : shape) n *= x;
-  if (n >= 4096 && space.id >= 0 && plist.id >= 0) {
-    // chunks of about 64 k points along the last axes, deflated: maps of smooth fields shrink
-    std::vector<hsize_t> chunk(d.size(), 1);
-    hsize_t size = 1;
-    for (std::size_t k = d.size(); k-- > 0;) {
-      chunk[k] = std::max<hsize_t>(1, std::min<hsize_t>(d[k], 65536 / size));
-      size *= chunk[k];
-    }
-    H5Pset_chunk(plist.id, static_cast<int>(chunk.size()), chunk.data());
-    H5Pset_shuffle(plist.id);
-    H5Pset_deflate(plist.id, 4);
-  }
+  // contiguous and uncompressed: written at disk speed, read by any HDF5 reader
   Handle set(space.id < 0 ? H5I_INVALID_HID
                           : H5Dcreate2(file, name.c_str(), file_type, space.id, H5P_DEFAULT, plist.id, H5P_DEFAULT),
              H5Dclose);
@@ -98,8 +85,7 @@ std::size_t Hdf5File::column(const std::string& name) {
   Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   hid_t set = H5I_INVALID_HID;
-  if (space.id >= 0 && plist.id >= 0 && H5Pset_chunk(plist.id, 1, &chunk) >= 0 && H5Pset_shuffle(plist.id) >= 0 &&
-      H5Pset_deflate(plist.id, 4) >= 0)
+  if (space.id >= 0 && plist.id >= 0 && H5Pset_chunk(plist.id, 1, &chunk) >= 0)
     set = H5Dcreate2(static_cast<hid_t>(file_), name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, plist.id,
                      H5P_DEFAULT);
   if (set < 0) throw InvalidInput(fmt::format("cannot write {}: HDF5 could not create the dataset '{}'", path_.string(), name));

@@ -18,10 +18,10 @@ class Hdf5File {
   Hdf5File(const Hdf5File&) = delete;
   Hdf5File& operator=(const Hdf5File&) = delete;
 
-  /// A dataset `name` at the root (C-order shape), compressed in chunks when large.
+  /// A dataset `name` at the root (C-order shape), contiguous and uncompressed.
   void dataset(const std::string& name, const double* data, const std::vector<std::size_t>& shape);
   void dataset(const std::string& name, const std::uint8_t* data, const std::vector<std::size_t>& shape);
-  /// An extendible 1-D dataset of doubles at the root (chunked, deflated), grown by append();
+  /// An extendible 1-D dataset of doubles at the root (in chunks of 8192, uncompressed), grown by append();
   /// returns its index for append().
   std::size_t column(const std::string& name);
   /// Appends `n` values to column `index`.
