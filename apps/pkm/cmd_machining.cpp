@@ -29,6 +29,7 @@ struct Options {
   int teeth = 2;
   std::string origin;
   bool tip_only = false;
+  std::string format;
 };
 
 /// Any machine with masses: the generic path.
@@ -45,25 +46,38 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
   const int k = model.k;
   auto eu = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::N_m : 1.0; };
   auto vu = [&](int a) { return model.actuators[static_cast<std::size_t>(a)].angular ? units::deg : 1.0; };
-  std::string csv = "t,tcp_x,tcp_y,tcp_z";
+  const io::TableFormat format = io::table_format(o.format, "");
+  std::vector<io::TableColumn> cols{{"t", "s"}, {"tcp_x", "mm"}, {"tcp_y", "mm"}, {"tcp_z", "mm"}};
   // the pose task coordinates (the head joints are actuators, their columns come with the efforts)
   for (std::size_t j = 0; j < m.task.size(); ++j)
-    if (m.task[j].pose_index >= 0) csv += "," + m.task[j].name;
-  for (const auto& a : model.actuators) csv += fmt::format(",{0},{0}_effort", a.name);
+    if (m.task[j].pose_index >= 0) cols.push_back({m.task[j].name, task_unit(m, j)});
+  for (const auto& a : model.actuators) {
+    cols.push_back({a.name, a.angular ? "deg" : "mm"});
+    cols.push_back({a.name + "_effort", a.angular ? "N*m" : "N"});
+  }
   for (const char* part : {"gravity", "inertial", "velocity", "tool"})
-    for (const auto& a : model.actuators) csv += fmt::format(",{}_{}", a.name, part);
-  csv += ",Fx,Fy,Fz,coupling,power_W,power_residual_W\n";
+    for (const auto& a : model.actuators) cols.push_back({fmt::format("{}_{}", a.name, part), a.angular ? "N*m" : "N"});
+  for (const char* c : {"Fx", "Fy", "Fz"}) cols.push_back({c, "N"});
+  cols.push_back({"coupling", "1"});
+  cols.push_back({"power_W", "W"});
+  cols.push_back({"power_residual_W", "W"});
+  std::vector<double> rows;
+  rows.reserve(samples.size() * cols.size());
   Eigen::VectorXd lo = Eigen::VectorXd::Constant(k, INFINITY), hi = Eigen::VectorXd::Constant(k, -INFINITY);
   double peak_power = 0, residual = 0, coupling = 0;
   for (const auto& s : samples) {
-    fmt::format_to(std::back_inserter(csv), "{:.10g},{:.10g},{:.10g},{:.10g}", s.path.t, s.tool.p.x(), s.tool.p.y(), s.tool.p.z());
+    for (double v : {s.path.t, s.tool.p.x(), s.tool.p.y(), s.tool.p.z()}) rows.push_back(v);
     for (std::size_t j = 0; j < m.task.size(); ++j)
-      if (m.task[j].pose_index >= 0) fmt::format_to(std::back_inserter(csv), ",{:.10g}", s.x[j] / task_scale(m, j) + 0.0);
-    for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(csv), ",{:.10g},{:.10g}", s.q(a) / vu(a) + 0.0, s.tau.total(a) / eu(a) + 0.0);
+      if (m.task[j].pose_index >= 0) rows.push_back(s.x[j] / task_scale(m, j) + 0.0);
+    for (int a = 0; a < k; ++a) {
+      rows.push_back(s.q(a) / vu(a) + 0.0);
+      rows.push_back(s.tau.total(a) / eu(a) + 0.0);
+    }
     for (const Eigen::VectorXd* part : {&s.tau.gravity, &s.tau.inertial, &s.tau.velocity, &s.tau.tool})
-      for (int a = 0; a < k; ++a) fmt::format_to(std::back_inserter(csv), ",{:.10g}", (*part)(a) / eu(a) + 0.0);
-    fmt::format_to(std::back_inserter(csv), ",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", s.force.total.x(), s.force.total.y(),
-                   s.force.total.z(), s.coupling, s.power_actuators / units::W + 0.0, s.power_residual / units::W + 0.0);
+      for (int a = 0; a < k; ++a) rows.push_back((*part)(a) / eu(a) + 0.0);
+    for (double v : {s.force.total.x(), s.force.total.y(), s.force.total.z(), s.coupling, s.power_actuators / units::W + 0.0,
+                     s.power_residual / units::W + 0.0})
+      rows.push_back(v);
     lo = lo.cwiseMin(s.tau.total);
     hi = hi.cwiseMax(s.tau.total);
     peak_power = std::max(peak_power, std::abs(s.power_actuators));
@@ -87,7 +101,12 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
   j["peak_power_W"] = peak_power / units::W;
   j["power_balance_residual_W"] = residual / units::W;
   io::StagedDir dir(o.out);
-  dir.write("trajectory.csv", csv);
+  {
+    io::TableWriter t(dir.path(trajectory_file(format)), cols, format,
+                      {{"machine", m.name}, {"machine_source", r.origin}, {"case", mc.name}, {"software", "pkm " PKM_VERSION}});
+    t.append(rows.data(), samples.size());
+    t.commit();
+  }
   dir.write("summary.json", j.dump(2) + "\n");
   // efforts against time, prismatic and revolute actuators in their own panels
   std::vector<plot::Panel> panels;
@@ -117,10 +136,11 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
                hi(a) / eu(a), model.actuators[static_cast<std::size_t>(a)].angular ? "N m" : "N");
   fmt::print("max coupling {:.3f}, peak power {:.4g} W, power-balance residual {:.3g} W\n", coupling, peak_power / units::W,
              residual / units::W);
-  fmt::print("wrote {}/trajectory.csv, summary.json, efforts.png\n", o.out);
+  fmt::print("wrote {}/{}, summary.json, efforts.png\n", o.out, trajectory_file(format));
 }
 
 void run(const Options& o) {
+  (void)io::table_format(o.format, "");  // a bad --format is refused before anything is computed
   machining::MachiningCase mc = machining::named_case(o.case_name);
   mc.force.ripple = o.ripple;
   mc.force.teeth = o.teeth;
@@ -131,8 +151,9 @@ void run(const Options& o) {
     return;
   }
   io::StagedDir dir(o.out);
+  const io::TableFormat format = io::table_format(o.format, "");
   const MachiningRun r = run_machining(resolved.machine, o.machine.machine, mc, true);
-  stage_machining_outputs(dir, "", r);
+  stage_machining_outputs(dir, "", r, format);
   dir.commit();
   const auto& s = r.summary;
   fmt::print("machining case {} on {}: {} samples, {:.2f} s\n", mc.name, o.machine.machine, s.samples, s.duration);
@@ -141,7 +162,7 @@ void run(const Options& o) {
              s.effort_max(3) * 1e-3, s.effort_min(4) * 1e-3, s.effort_max(4) * 1e-3);
   fmt::print("max coupling {:.3f}, Coriolis share {:.2f} %, peak power {:.3f} W, power-balance residual {:.3g} W\n",
              s.coupling_max_offdiag, 100 * s.coriolis_share, s.peak_power * 1e-3, s.residual_max_abs * 1e-3);
-  fmt::print("wrote {}/trajectory.csv, summary.json and 6 figures\n", o.out);
+  fmt::print("wrote {}/{}, summary.json and 6 figures\n", o.out, trajectory_file(format));
 }
 
 const Command reg([](CLI::App& app) {
@@ -158,6 +179,9 @@ const Command reg([](CLI::App& app) {
   sub->add_option("--case", opt->case_name, "nominal (3 m/min, 1 rad/s), fast (12 m/min, 3 rad/s) or 3axis (3 m/min)")
       ->required();
   sub->add_option("--out", opt->out, "output folder (created; nothing is left there on error)")->required();
+  sub->add_option("--format", opt->format,
+                  "trajectory table as csv (default, trajectory.csv), npy (trajectory.npy, a structured array: "
+                  "np.load(f)['t']) or hdf5 (trajectory.h5, one dataset per column)");
   sub->add_option("--ripple", opt->ripple, "relative spindle force ripple at the tooth-passing frequency (0 = off)")
       ->capture_default_str();
   sub->add_option("--teeth", opt->teeth, "cutting edges (tooth-passing frequency = 800 rpm / 60 * teeth)")

@@ -105,22 +105,42 @@ std::string pair_name(int i, int j) {
   return fmt::format("{}_{}", mc_::axis_name(i), mc_::axis_name(j));
 }
 
-std::string trajectory_csv(const MachiningRun& run) {
-  std::string out;
-  out.reserve(run.samples.size() * 900);
-  out += "t,tcp_x,tcp_y,tcp_z,x,y,z,th1,th2,s1,s2,s3,F1,F2,F3,T_C,T_A,v1,v2,v3,w_C,w_A,Ftool_x,Ftool_y,Ftool_z";
+/// The unit of a trajectory column, from its name (HDF5 attribute).
+std::string column_unit(const std::string& n) {
+  auto starts = [&](const char* p) { return n.rfind(p, 0) == 0; };
+  auto effort_unit = [&] { return n.find("_T_") != std::string::npos || n.back() == 'm' ? "N*m" : "N"; };
+  if (n == "t") return "s";
+  if (starts("tcp_") || n == "x" || n == "y" || n == "z" || starts("s")) return n == "sigma" ? "1" : "mm";
+  if (starts("th") || n == "psi") return "rad";
+  if (starts("v")) return "mm/s";
+  if (starts("w_")) return "rad/s";
+  if (starts("Ftool") || starts("F")) return "N";
+  if (starts("T_")) return "N*m";
+  if (starts("kM_")) return "1";
+  if (starts("grav_") || starts("inert_") || starts("cor_") || starts("cut_") || starts("cross_")) return effort_unit();
+  if (n.size() > 2 && n.compare(n.size() - 2, 2, "_W") == 0) return "W";
+  if (n == "E_J") return "J";
+  return "1";
+}
+
+/// The trajectory as a table: its columns and, row-major, its values (file units).
+std::pair<std::vector<io::TableColumn>, std::vector<double>> trajectory_table(const MachiningRun& run) {
+  std::vector<std::string> names = {"t",  "tcp_x", "tcp_y", "tcp_z", "x",   "y",   "z",   "th1",     "th2",
+                                    "s1", "s2",    "s3",    "F1",    "F2",  "F3",  "T_C", "T_A",     "v1",
+                                    "v2", "v3",    "w_C",   "w_A",   "Ftool_x", "Ftool_y", "Ftool_z"};
   for (int p = 0; p < 4; ++p)
-    for (int i = 0; i < 5; ++i) out += fmt::format(",{}_{}", kParts[p], mc_::effort_name(i));
+    for (int i = 0; i < 5; ++i) names.push_back(fmt::format("{}_{}", kParts[p], mc_::effort_name(i)));
   for (int i = 0; i < 5; ++i)
-    for (int j = i + 1; j < 5; ++j) out += ",kM_" + pair_name(i, j);
-  for (int i = 0; i < 5; ++i) out += fmt::format(",cross_{}", mc_::effort_name(i));
-  out += ",P_act_W,P_tool_W,dE_dt_W,P_residual_W,E_J,psi,sigma\n";
-  auto num = [&](double v) {
-    out += ',';
-    out += fmt::format("{:.7g}", v);
-  };
+    for (int j = i + 1; j < 5; ++j) names.push_back("kM_" + pair_name(i, j));
+  for (int i = 0; i < 5; ++i) names.push_back(fmt::format("cross_{}", mc_::effort_name(i)));
+  for (const char* c : {"P_act_W", "P_tool_W", "dE_dt_W", "P_residual_W", "E_J", "psi", "sigma"}) names.push_back(c);
+  std::vector<io::TableColumn> cols;
+  for (const auto& n : names) cols.push_back({n, column_unit(n)});
+  std::vector<double> v;
+  v.reserve(run.samples.size() * names.size());
+  auto num = [&](double x) { v.push_back(x); };
   for (const auto& s : run.samples) {
-    out += fmt::format("{:.9g}", s.path.t);
+    num(s.path.t);
     for (int i = 0; i < 3; ++i) num(s.tool.p_tip(i));
     for (int i = 0; i < 5; ++i) num(s.x(i));
     for (int i = 0; i < 3; ++i) num(s.q(i));
@@ -139,9 +159,8 @@ std::string trajectory_csv(const MachiningRun& run) {
     num(s.energy * kNmm_to_J);
     num(s.path.psi);
     num(s.path.sigma);
-    out += '\n';
   }
-  return out;
+  return {cols, v};
 }
 
 nlohmann::json per_effort(const ptt::Vec5& v) {
@@ -151,6 +170,10 @@ nlohmann::json per_effort(const ptt::Vec5& v) {
 }
 
 }  // namespace
+
+std::string trajectory_file(io::TableFormat f) {
+  return f == io::TableFormat::npy ? "trajectory.npy" : f == io::TableFormat::hdf5 ? "trajectory.h5" : "trajectory.csv";
+}
 
 nlohmann::json machining_summary_json(const MachiningRun& run) {
   const auto& s = run.summary;
@@ -225,9 +248,15 @@ nlohmann::json machining_summary_json(const MachiningRun& run) {
 }
 
 std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::string& prefix,
-                                                 const MachiningRun& run) {
+                                                 const MachiningRun& run, io::TableFormat format) {
   const auto& S = run.samples;
-  dir.write(prefix + "trajectory.csv", trajectory_csv(run));
+  {
+    const auto [cols, rows] = trajectory_table(run);
+    io::TableWriter t(dir.path(prefix + trajectory_file(format)), cols, format,
+                      {{"machine", run.machine}, {"case", run.mc.name}, {"software", "pkm " PKM_VERSION}});
+    t.append(rows.data(), rows.size() / cols.size());
+    t.commit();
+  }
   dir.write(prefix + "summary.json", machining_summary_json(run).dump(2) + "\n");
 
   const std::size_t n = S.size();

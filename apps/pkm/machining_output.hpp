@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pkm/io/output.hpp"
+#include "pkm/io/table.hpp"
 #include "pkm/machining/simulation.hpp"
 #include "pkm/mechanism/model.hpp"
 
@@ -31,10 +32,14 @@ MachiningRun run_machining(const mechanism::Machine& m, const std::string& machi
 /// The summary.json object (keys carry units).
 nlohmann::json machining_summary_json(const MachiningRun& run);
 
-/// Stages `<prefix>trajectory.csv`, `<prefix>summary.json` and the PNG figures
+/// trajectory.csv, trajectory.npy (a structured array) or trajectory.h5.
+std::string trajectory_file(io::TableFormat f);
+
+/// Stages `<prefix>trajectory.csv` (or .npy, .h5: `format`), `<prefix>summary.json` and the PNG figures
 /// `<prefix>surface_path.png`, `path_plan.png`, `z_time.png`, `efforts.png`, `effort_split.png`,
 /// `coupling.png`. Returns the figure file names (without prefix).
 std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::string& prefix,
-                                                 const MachiningRun& run);
+                                                 const MachiningRun& run,
+                                                 io::TableFormat format = io::TableFormat::csv);
 
 }  // namespace pkm::cli

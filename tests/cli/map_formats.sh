@@ -93,6 +93,31 @@ expect_absent "$TMP/bad.csv"
 expect_exit 2 "not a format" "$PKM" inverse-dynamics --machine 3-prs --states "$TMP/st.csv" --out "$TMP/bad.x" --format parquet
 expect_absent "$TMP/bad.x"
 
+# machining: the trajectory table as npy or HDF5 (the seed-001 layout and a generic machine)
+expect_exit 0 'trajectory.h5' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_h5" --format hdf5
+expect_exit 0 'trajectory.csv' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_csv"
+expect_exit 0 'trajectory.npy' "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,900 --out "$TMP/mt_npy" --format npy
+expect_exit 0 'trajectory.csv' "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,900 --out "$TMP/mt_csv"
+"$PY" - "$TMP" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: machining trajectories differ between formats"; fails=$((fails + 1)); }
+import csv, sys, numpy as np, h5py
+T = sys.argv[1]
+def table(path):
+    rows = list(csv.reader(open(path)))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+head, body = table(f"{T}/mc_csv/trajectory.csv")
+with h5py.File(f"{T}/mc_h5/trajectory.h5") as h:
+    for j, n in enumerate(head):
+        assert np.array_equal(h[n][...], body[:, j]), n
+    assert h["T_C"].attrs["units"] in ("N*m", b"N*m") and h["s1"].attrs["units"] in ("mm", b"mm")
+head, body = table(f"{T}/mt_csv/trajectory.csv")
+a = np.load(f"{T}/mt_npy/trajectory.npy")
+assert list(a.dtype.names) == head and len(a) == len(body) > 100
+for j, n in enumerate(head):
+    assert np.array_equal(a[n], body[:, j]), n
+PY
+expect_exit 2 "not a format" "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/bad_m" --format json
+expect_absent "$TMP/bad_m"
+
 # bad --format: exit 2 before anything is computed, nothing left behind
 expect_exit 2 "'xls' is not a format" "$PKM" vsi-map --machine 2upr-pru --z 300 --beta -10:10:3 --gamma -10:10:3 --wrench $W --out "$TMP/bad1" --format xls
 expect_absent "$TMP/bad1"
