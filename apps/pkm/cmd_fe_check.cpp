@@ -2,6 +2,9 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <vector>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,6 +18,32 @@
 
 namespace pkm::cli {
 namespace {
+
+/// A failed solve's message names its log inside the staging folder, which goes with the error
+/// (nothing is left in --out): quote the end of each such log instead of its soon-deleted path.
+std::string without_staged_paths(std::string msg, const std::filesystem::path& staging) {
+  const std::string tag = " (see ";
+  for (std::size_t at = msg.find(tag); at != std::string::npos; at = msg.find(tag, at + 1)) {
+    const std::size_t end = msg.find(')', at);
+    if (end == std::string::npos) break;
+    const std::filesystem::path p = msg.substr(at + tag.size(), end - at - tag.size());
+    std::error_code ec;
+    const auto rel = std::filesystem::relative(p, staging, ec);
+    if (ec || rel.empty() || rel.native().rfind("..", 0) == 0) continue;
+    std::ifstream f(p);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(f, line);)
+      if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+    std::string tail = fmt::format("; the last lines of {}:", rel.filename().string());
+    for (std::size_t k = lines.size() > 6 ? lines.size() - 6 : 0; k < lines.size(); ++k) tail += "\n    " + lines[k];
+    if (lines.empty()) tail = fmt::format("; {} is empty", rel.filename().string());
+    msg.replace(at, end + 1 - at, tail);
+  }
+  // the deck's path too: its name only
+  for (const std::string& dir : {staging.string() + "/./", staging.string() + "/"})
+    for (std::size_t at = msg.find(dir); at != std::string::npos; at = msg.find(dir, at)) msg.erase(at, dir.size());
+  return msg + "\n  (a failed solve leaves nothing in --out; the deck is written again by the same command)";
+}
 
 struct Options {
   MachineArgs machine;
@@ -52,7 +81,13 @@ void run(const Options& o) {
   const Vec3 o_B = mechanism::reference_point(m, d);
   fe::find_ccx(fo.ccx);  // exit 2 before anything is written when ccx is missing
   io::StagedDir staged(o.out);
-  const auto c = fe::compare(limbs, o_B, W, fo, staged.path("."));
+  const auto c = [&] {
+    try {
+      return fe::compare(limbs, o_B, W, fo, staged.path("."));
+    } catch (const ToolError& e) {
+      throw ToolError(e.exit_code(), without_staged_paths(e.what(), staged.folder()));
+    }
+  }();
   staged.commit();
   const fe::WorstEntry worst = fe::worst_entry(c);
   const bool agrees = worst.scaled <= tol;

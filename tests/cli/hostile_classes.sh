@@ -80,6 +80,13 @@ done
 sed 's/E: 210000, G: 80000/E: 1e-300, G: 4e-301/' "$demo" > "$H/tiny-E.yaml"
 expect_exit 0 "ill-conditioned" "$PKM" stiffness --machine "$H/tiny-E.yaml" --pose z=320,a=5,b=-4 --wrench 1,1,1,1000,1000,1000 --json
 grep -qiE "inf|nan|null" "$TMP/stdout" && { echo "FAIL: non-finite numbers printed with exit 0"; fails=$((fails + 1)); }
+# a failed CalculiX solve (the tiny moduli) quotes the solver's log, and names no file it has deleted
+if command -v ccx >/dev/null; then
+  expect_exit 3 "the last lines of pkm_fe.log" "$PKM" fe-check --machine "$H/tiny-E.yaml" --pose z=320,a=5,b=-4 \
+    --wrench 1,1,1,1000,1000,1000 --out "$H/fe_tiny"
+  grep -q "pkm-tmp" "$TMP/stderr" && { echo "FAIL: the fe-check error names a deleted staging path"; fails=$((fails + 1)); }
+  expect_absent "$H/fe_tiny"
+fi
 # right exit code, right message: huge and tiny axes are axes, far points are named as such
 sed 's/axis: \[0, 1, 0\]}/axis: [0, 1e300, 0]}/' "$demo" > "$H/axis-big.yaml"
 sed 's/axis: \[0, 1, 0\]}/axis: [0, 1e-200, 0]}/' "$demo" > "$H/axis-tiny.yaml"
