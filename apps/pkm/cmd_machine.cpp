@@ -143,20 +143,11 @@ void run(const Options& o) {
 
   mechanism::PoseData d;
   mechanism::reset_to_home(m, d);
-  std::vector<std::string> pose;
-  for (int k = 0; k < 6; ++k)
-    pose.push_back(fmt::format("{} = {:g} {}", m.coordinate_names[static_cast<std::size_t>(k)],
-                               k < 3 ? d.pose(k) : d.pose(k) / units::deg, k < 3 ? "mm" : "deg"));
-  fmt::print("home: {}\n", fmt::join(pose, ", "));
+  fmt::print("home: {}\n", io::readings_text(io::pose_readings(m, d, false), "{:g}"));
   const Vec3 o_B = mechanism::reference_point(m, d);
   fmt::print("reference point o: {} mm in the platform frame, {} mm in the base frame at home\n", vec_text(m.point),
              vec_text(o_B));
-  const auto acts = io::actuators_json(m, d);
-  std::vector<std::string> a;
-  for (const auto& x : acts)
-    a.push_back(fmt::format("{} ({}) = {:.4f} {}", x["name"].get<std::string>(), x["limb"].get<std::string>(),
-                            x["value"].get<double>(), x["unit"].get<std::string>()));
-  fmt::print("actuators at home: {}\n", fmt::join(a, ", "));
+  fmt::print("actuators at home: {}\n", io::readings_text(io::actuator_readings(m, d), "{:.4f}", true));
 
   fmt::print("limbs:\n");
   std::vector<stiffness::Limb> limbs;
@@ -236,7 +227,7 @@ void run(const Options& o) {
   }
   require(std::filesystem::path(png).extension() == ".png", fmt::format("--png: expected a .png file name, got '{}'", png));
   auto sc = plot::machine_scene(m, d, fmt::format("{} at home", m.name));
-  sc.notes.insert(sc.notes.begin(), {r.origin, fmt::format("home: {}", fmt::join(pose, ", "))});
+  sc.notes.insert(sc.notes.begin(), {r.origin, "home: " + io::readings_text(io::pose_readings(m, d, false), "{:g}")});
   // stage beside the target and rename: no half-written figure is ever left behind
   const std::filesystem::path target = std::filesystem::absolute(png);
   io::StagedDir staged(target.parent_path());

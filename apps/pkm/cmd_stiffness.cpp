@@ -55,19 +55,10 @@ void run(const Options& o) {
     return;
   }
   fmt::print("{}: stiffness at {} ({})\n", m.name, describe_task(m, task), r.origin);
-  std::vector<std::string> pose;
-  for (int k = 0; k < 6; ++k)
-    pose.push_back(fmt::format("{} = {:.6g} {}", m.coordinate_names[static_cast<std::size_t>(k)],
-                               k < 3 ? d.pose(k) : d.pose(k) / units::deg, k < 3 ? "mm" : "deg"));
-  fmt::print("platform pose: {}\n", fmt::join(pose, ", "));
+  fmt::print("platform pose: {}\n", io::readings_text(io::pose_readings(m, d, false), "{:.6g}"));
   fmt::print("reference point o = ({}, {}, {}) mm in the base frame\n", fmt_num(res.o.x()), fmt_num(res.o.y()),
              fmt_num(res.o.z()));
-  const auto acts = io::actuators_json(m, d);
-  std::vector<std::string> a;
-  for (const auto& x : acts)
-    a.push_back(fmt::format("{} = {:.4f} {}", x["name"].get<std::string>(), x["value"].get<double>(),
-                            x["unit"].get<std::string>()));
-  fmt::print("actuators: {}\n", fmt::join(a, ", "));
+  fmt::print("actuators: {}\n", io::readings_text(io::actuator_readings(m, d), "{:.4f}"));
   fmt::print("wrench at o W = [{}] (N, N*mm)\n\n", fmt::join(std::vector<double>(W.data(), W.data() + 6), ", "));
   print_matrix("compliance C at o (rows/cols x y z rx ry rz; mm/N, 1/N, rad/(N*mm)):", res.C_o);
   fmt::print("\n");

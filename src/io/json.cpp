@@ -1,5 +1,7 @@
 #include "pkm/io/json.hpp"
 
+#include <fmt/format.h>
+
 #include "pkm/core/units.hpp"
 #include "pkm/stiffness/indices.hpp"
 
@@ -27,24 +29,50 @@ const char* unit_of(const mechanism::Joint& j) { return j.type == mechanism::Joi
 double to_file_units(const mechanism::Joint& j, double v) { return j.type == mechanism::JointType::R ? v / units::deg : v; }
 }  // namespace
 
-nlohmann::json pose_json(const mechanism::Machine& m, const mechanism::PoseData& d) {
-  nlohmann::json p = nlohmann::json::object();
+std::vector<Reading> pose_readings(const mechanism::Machine& m, const mechanism::PoseData& d, bool head) {
+  std::vector<Reading> r;
   for (int k = 0; k < 6; ++k)
-    p[m.coordinate_names[static_cast<std::size_t>(k)]] = angular_coordinate(k) ? d.pose(k) / units::deg : d.pose(k);
-  for (std::size_t j = 0; j < m.head.joints.size() && j < d.head.size(); ++j)
-    p[m.head.joints[j].name] = to_file_units(m.head.joints[j], d.head[j]);
-  return p;
+    r.push_back({m.coordinate_names[static_cast<std::size_t>(k)], "",
+                 angular_coordinate(k) ? d.pose(k) / units::deg : d.pose(k), angular_coordinate(k) ? "deg" : "mm"});
+  if (head)
+    for (std::size_t j = 0; j < m.head.joints.size() && j < d.head.size(); ++j)
+      r.push_back({m.head.joints[j].name, "", to_file_units(m.head.joints[j], d.head[j]), unit_of(m.head.joints[j])});
+  return r;
 }
 
-nlohmann::json actuators_json(const mechanism::Machine& m, const mechanism::PoseData& d) {
+std::vector<Reading> actuator_readings(const mechanism::Machine& m, const mechanism::PoseData& d) {
   const auto values = mechanism::actuator_values(m, d);
-  nlohmann::json a = nlohmann::json::array();
+  std::vector<Reading> r;
   std::size_t k = 0;
   for (const auto& limb : m.limbs) {
     if (limb.actuated < 0) continue;
     const auto& j = limb.joints[static_cast<std::size_t>(limb.actuated)];
-    a.push_back({{"name", j.name}, {"limb", limb.name}, {"value", to_file_units(j, values[k++])}, {"unit", unit_of(j)}});
+    r.push_back({j.name, limb.name, to_file_units(j, values[k++]), unit_of(j)});
   }
+  return r;
+}
+
+std::string readings_text(const std::vector<Reading>& r, const char* fmt_spec, bool limbs) {
+  std::string s;
+  for (const auto& x : r) {
+    if (!s.empty()) s += ", ";
+    s += limbs && !x.limb.empty() ? fmt::format("{} ({}) = ", x.name, x.limb) : x.name + " = ";
+    s += fmt::format(fmt::runtime(fmt_spec), x.value + 0.0);
+    s += fmt::format(" {}", x.unit);
+  }
+  return s;
+}
+
+nlohmann::json pose_json(const mechanism::Machine& m, const mechanism::PoseData& d) {
+  nlohmann::json p = nlohmann::json::object();
+  for (const auto& x : pose_readings(m, d)) p[x.name] = x.value;
+  return p;
+}
+
+nlohmann::json actuators_json(const mechanism::Machine& m, const mechanism::PoseData& d) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& x : actuator_readings(m, d))
+    a.push_back({{"name", x.name}, {"limb", x.limb}, {"value", x.value}, {"unit", x.unit}});
   return a;
 }
 

@@ -16,6 +16,21 @@ nlohmann::json to_json(const Eigen::MatrixXd& M);
 /// Flat array.
 nlohmann::json to_json_vector(const Eigen::VectorXd& v);
 
+/// One named value of a solved pose in file units: a pose coordinate, a head joint or an actuator.
+struct Reading {
+  std::string name;
+  std::string limb;  ///< the actuator's limb (empty for pose coordinates and head joints)
+  double value = 0;  ///< mm or deg (an actuator's offset applied)
+  const char* unit = "mm";
+};
+
+/// The six pose coordinates (mm, deg) and, with `head`, the head joints.
+std::vector<Reading> pose_readings(const mechanism::Machine& m, const mechanism::PoseData& d, bool head = true);
+/// The actuator values in limb order (offset applied).
+std::vector<Reading> actuator_readings(const mechanism::Machine& m, const mechanism::PoseData& d);
+/// "name = value unit, ..." with `fmt_spec` for the values (e.g. "{:.6g}"); with `limbs`, "name (limb) = ...".
+std::string readings_text(const std::vector<Reading>& r, const char* fmt_spec, bool limbs = false);
+
 /// Task and pose coordinates of a solved pose by name, in file units (mm, deg): the six pose
 /// coordinates, then the head joints.
 nlohmann::json pose_json(const mechanism::Machine& m, const mechanism::PoseData& d);
