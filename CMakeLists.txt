@@ -83,6 +83,13 @@ const std::vector<std::pair<std::string, std::string>>& builtin_files() {
 ")
 add_library(pkm ${PKM_SOURCES} ${CMAKE_BINARY_DIR}/generated/builtin_machines.cpp)
 add_library(pkm::pkm ALIAS pkm)
+# The 4-lane map kernel of the 2-UPR-PRU: AVX2 + FMA for this one file, chosen at run time when
+# the CPU has them (vsi_map.cpp), so the library itself runs on any x86-64. Elsewhere the file
+# compiles to a stub and the scalar kernel runs.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/machines/upr_pru/vsi_lanes_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 target_include_directories(pkm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(pkm PUBLIC Eigen3::Eigen fmt::fmt OpenMP::OpenMP_CXX

@@ -133,14 +133,20 @@ void BM_Map1001_Baseline(benchmark::State& st) {
 }
 BENCHMARK(BM_Map1001_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
-void BM_Map1001_Pkm(benchmark::State& st) {
+// The dedicated kernel: `Pkm` as maps run it (the 4-lane AVX2 kernel where the CPU has it),
+// `PkmScalar` the scalar VsiKernel it falls back to (the kernel before the vector one).
+void map1001(benchmark::State& st, up::MapKernel kernel) {
   const auto b = grid(1001), g = grid(1001);
   for (auto _ : st) {
-    auto m = machines::upr_pru::vsi_map(kModel, wrench(), 400.0, b, g);
+    auto m = machines::upr_pru::vsi_map(kModel, wrench(), 400.0, b, g, {}, kernel);
     benchmark::DoNotOptimize(m.value.data());
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * 1001 * 1001));
+  st.SetLabel(kernel == up::MapKernel::scalar ? "scalar" : up::avx2_kernel_available() ? "avx2" : "scalar (no AVX2)");
 }
+void BM_Map1001_PkmScalar(benchmark::State& st) { map1001(st, up::MapKernel::scalar); }
+BENCHMARK(BM_Map1001_PkmScalar)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+void BM_Map1001_Pkm(benchmark::State& st) { map1001(st, up::MapKernel::automatic); }
 BENCHMARK(BM_Map1001_Pkm)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
