@@ -1,13 +1,22 @@
 // The 4-lane AVX2 map kernel against the scalar VsiKernel on whole maps: the same statuses
-// everywhere and the same values to 1e-12 relative (they differ by rounding only: FMA, LDL^T
-// instead of Cholesky, the limb written out for this machine's structure).
+// everywhere and the same values to rounding. They round differently (FMA, LDL^T instead of
+// Cholesky, the limb written out for this machine's structure, other summation orders), and
+// kappa = 1 / (W^T K^-1 W) amplifies a rounding of K's entries by its componentwise condition
+// number cond = kappa |y|^T |K| |y|, y = K^-1 W (the relative change of kappa when every entry
+// of K moves by its own relative eps): at the benchmark's wrench (1, 1, 1, 1000, 1000, 1000)
+// cond reaches ~1e4, so eps cond ~ 3e-12, and the scalar kernel itself differs from a
+// long-double solve of its own K by up to 1.5e-12 there. Hence the bound per pose: 1e-12
+// relative, or 16 eps cond where the problem is worse conditioned than that.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 #include "pkm/core/units.hpp"
+#include "pkm/machines/upr_pru/vsi_kernel.hpp"
 #include "pkm/machines/upr_pru/vsi_map.hpp"
 
 using namespace pkm;
@@ -22,12 +31,33 @@ std::vector<double> grid_deg(double a, double b, int n) {
 }
 
 struct Deviation {
-  double max_rel = 0;
+  double max_rel = 0;     ///< largest relative deviation
+  double max_ratio = 0;   ///< largest relative deviation / (eps cond)
+  double max_cond = 0;
   std::size_t ok = 0, not_ok = 0, status_mismatch = 0, value_mismatch = 0;
 };
 
-// Compares two maps of the same grid: statuses equal, values within tol relative, NaN together.
-Deviation compare(const workspace::Map2D& a, const workspace::Map2D& b, double tol) {
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// The componentwise condition number of kappa in K at a pose (see the top of the file).
+struct Conditioning {
+  up::VsiKernel kernel;
+  double z;
+  double at(double beta, double gamma) const {
+    up::VsiRow row;
+    kernel.prepare_row(beta, z, row);
+    Mat6 K;
+    if (kernel.stiffness_lower(row, gamma, std::cos(gamma), std::sin(gamma), K) != PoseStatus::ok) return 0;
+    const Mat6 Kf = K.selfadjointView<Eigen::Lower>();
+    const Vec6 y = Kf.ldlt().solve(row.W_O);
+    return y.cwiseAbs().dot(Kf.cwiseAbs() * y.cwiseAbs()) / row.W_O.dot(y);
+  }
+};
+
+// Compares two maps of the same grid: statuses equal, values within tol relative (or 16 eps
+// cond where cond is given and larger), NaN together.
+Deviation compare(const workspace::Map2D& a, const workspace::Map2D& b, double tol,
+                  const Conditioning* cond = nullptr) {
   Deviation d;
   EXPECT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
@@ -42,25 +72,36 @@ Deviation compare(const workspace::Map2D& a, const workspace::Map2D& b, double t
     }
     ++d.ok;
     const double r = std::abs(a.value[k] - b.value[k]) / std::abs(a.value[k]);
-    if (!(r <= tol)) ++d.value_mismatch;
+    const std::size_t nc = a.inner.size();
+    const double c = cond ? cond->at(a.outer[k / nc], a.inner[k % nc]) : 0;
+    d.max_cond = std::max(d.max_cond, c);
+    if (c > 0) d.max_ratio = std::max(d.max_ratio, r / (kEps * c));
+    if (!(r <= std::max(tol, 16 * kEps * c))) ++d.value_mismatch;
     if (r > d.max_rel || std::isnan(r)) d.max_rel = std::isnan(r) ? INFINITY : r;
   }
   return d;
 }
 
-double g_max_rel = 0;  // over the whole program, printed by the last test
+Deviation g_all;  // over the whole program, printed by the last test
+
+void record(const Deviation& d) {
+  g_all.max_rel = std::max(g_all.max_rel, d.max_rel);
+  g_all.max_ratio = std::max(g_all.max_ratio, d.max_ratio);
+  g_all.max_cond = std::max(g_all.max_cond, d.max_cond);
+}
 
 void expect_same(const up::Model& m, const Vec6& W, double z, const std::vector<double>& beta,
                  const std::vector<double>& gamma, std::size_t min_not_ok = 0) {
   const auto s = up::vsi_map(m, W, z, beta, gamma, {}, up::MapKernel::scalar);
   const auto v = up::vsi_map(m, W, z, beta, gamma, {}, up::MapKernel::avx2);
-  const Deviation d = compare(s, v, 1e-12);
+  const Conditioning cond{up::VsiKernel(m, W), z};
+  const Deviation d = compare(s, v, 1e-12, &cond);
   EXPECT_EQ(d.status_mismatch, 0u) << "z " << z << " grid " << beta.size() << " x " << gamma.size();
   EXPECT_EQ(d.value_mismatch, 0u) << "z " << z << " grid " << beta.size() << " x " << gamma.size()
-                                  << ", max relative deviation " << d.max_rel;
+                                  << ", max relative deviation " << d.max_rel << ", cond " << d.max_cond;
   EXPECT_GT(d.ok, 0u);
   EXPECT_GE(d.not_ok, min_not_ok);
-  g_max_rel = std::max(g_max_rel, d.max_rel);
+  record(d);
 }
 
 Vec6 random_wrench(std::mt19937& rng) {
@@ -101,7 +142,7 @@ TEST(VsiLanes, AsymmetricGridsEqualScalar) {
   }
   // |gamma| >= 90 deg: unreachable; the other lanes of the same block are ok
   const std::vector<double> wide = grid_deg(-100, 100, 23);
-  expect_same(m, random_wrench(rng), 380, grid_deg(-40, 40, 5), wide, 5 * 6);
+  expect_same(m, random_wrench(rng), 380, grid_deg(-40, 40, 5), wide, 5 * 4);  // +-100, +-90.9 deg
   const std::vector<double> with_nan = {0.1, std::nan(""), -0.2, 0.3, 2.0};
   expect_same(m, random_wrench(rng), 380, grid_deg(-40, 40, 5), with_nan, 5 * 2);
 }
@@ -116,21 +157,20 @@ TEST(VsiLanes, UnreachableRowsEqualScalar) {
   expect_same(m, random_wrench(rng), 450, b, grid_deg(-40, 30, 21), 21);
 }
 
-// Singular poses among ok ones: with l1 = l2 and beta = 0 the UPR limb 1 shrinks to a point at
-// gamma = 0, z = 0 ... instead: rods with a vanishing torsion constant leave the constraint
-// couples' direction to the PRU limb alone; poses where that is lost are singular. Whatever
-// the cause, the statuses must match and some poses must be singular for the test to mean it.
+// Singular poses among ok ones: with l1 = l2 and z = 0 a UPR rod shrinks to a point (A_i = B_i)
+// wherever beta = 0 or gamma = 0 (q = 0, its compliance degenerate): a row and a column of the
+// map are singular, the rest ok, in the same lanes of the vector blocks.
 TEST(VsiLanes, SingularPosesEqualScalar) {
   PKM_REQUIRE_AVX2();
   up::Model m = up::Model::table1();
-  m.upr_section.J = 0;  // infinite torsion compliance: the UPR couples carry nothing
-  m.pru_section.J = 0;
+  m.l1 = m.l2;
   std::mt19937 rng(14);
-  for (int nc : {9, 10}) {
-    const auto gs = grid_deg(-40, 40, nc), ga = grid_deg(-40, 35, nc);
-    expect_same(m, random_wrench(rng), 380, grid_deg(-40, 40, 7), gs, 1);
-    expect_same(m, random_wrench(rng), 380, grid_deg(-40, 40, 7), ga, 1);
+  for (int nc : {9, 11, 13}) {
+    expect_same(m, random_wrench(rng), 0, grid_deg(-40, 40, 9), grid_deg(-40, 40, nc), 9 + nc - 1);
+    expect_same(m, random_wrench(rng), 1e-9, grid_deg(-40, 40, 7), grid_deg(-40, 40, nc), 7 + nc - 1);
   }
+  const std::vector<double> asym = {-0.3, -0.1, 0.0, 0.2, 0.5, 0.0, 0.6};
+  expect_same(m, random_wrench(rng), 0, grid_deg(-40, 40, 9), asym, 9 * 2 + asym.size() - 2);
 }
 
 // The comparison can fail: a map for another wrench differs from the scalar one.
@@ -155,10 +195,12 @@ TEST(VsiLanes, BenchmarkMapEqualsScalarAndEnvironmentSelectsScalar) {
   const auto g = grid_deg(-40, 40, 1001);
   const auto s = up::vsi_map(m, W, 400, g, g, {}, up::MapKernel::scalar);
   const auto v = up::vsi_map(m, W, 400, g, g, {}, up::MapKernel::avx2);
-  const Deviation d = compare(s, v, 1e-12);
+  const Conditioning cond{up::VsiKernel(m, W), 400};
+  const Deviation d = compare(s, v, 1e-12, &cond);
   EXPECT_EQ(d.status_mismatch, 0u);
   EXPECT_EQ(d.value_mismatch, 0u) << d.max_rel;
-  g_max_rel = std::max(g_max_rel, d.max_rel);
+  EXPECT_GT(d.ok, 1000000u);
+  record(d);
   // automatic takes the vector kernel, bit for bit; PKM_VSI_KERNEL=scalar the scalar one
   const auto small_b = grid_deg(-40, 40, 5), small_g = grid_deg(-40, 40, 7);
   const auto sv = up::vsi_map(m, W, 400, small_b, small_g, {}, up::MapKernel::avx2);
@@ -168,5 +210,6 @@ TEST(VsiLanes, BenchmarkMapEqualsScalarAndEnvironmentSelectsScalar) {
   ::setenv("PKM_VSI_KERNEL", "scalar", 1);
   EXPECT_EQ(up::vsi_map(m, W, 400, small_b, small_g).value, ss.value);
   ::unsetenv("PKM_VSI_KERNEL");
-  std::printf("max relative deviation vector vs scalar kernel over these tests: %.3g\n", g_max_rel);
+  std::printf("vector vs scalar kernel over these tests: max relative deviation %.3g, max deviation / (eps cond) "
+              "%.3g, max cond %.3g\n", g_all.max_rel, g_all.max_ratio, g_all.max_cond);
 }
