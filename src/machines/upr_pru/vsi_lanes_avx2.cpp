@@ -27,7 +27,40 @@ inline V gt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }  // false for 
 inline V land(V a, V b) { return _mm256_and_pd(a, b); }
 inline V vmax(V a, V b) { return _mm256_max_pd(a, b); }
 inline V reverse(V a) { return _mm256_permute4x64_pd(a, 0x1B); }
-inline V all_true() { return _mm256_castsi256_pd(_mm256_set1_epi64x(-1)); }
+inline V vsqrt(V a) { return _mm256_sqrt_pd(a); }
+
+// Two blocks of 4 poses evaluated together: independent dependency chains interleaved, so the
+// divisions and the serial steps of the factorisations of one hide behind the other's.
+struct V2 {
+  V a, b;
+};
+inline V2 add(V2 x, V2 y) { return {add(x.a, y.a), add(x.b, y.b)}; }
+inline V2 sub(V2 x, V2 y) { return {sub(x.a, y.a), sub(x.b, y.b)}; }
+inline V2 mul(V2 x, V2 y) { return {mul(x.a, y.a), mul(x.b, y.b)}; }
+inline V2 dvd(V2 x, V2 y) { return {dvd(x.a, y.a), dvd(x.b, y.b)}; }
+inline V2 fma(V2 x, V2 y, V2 z) { return {fma(x.a, y.a, z.a), fma(x.b, y.b, z.b)}; }
+inline V2 fnma(V2 x, V2 y, V2 z) { return {fnma(x.a, y.a, z.a), fnma(x.b, y.b, z.b)}; }
+inline V2 gt(V2 x, V2 y) { return {gt(x.a, y.a), gt(x.b, y.b)}; }
+inline V2 land(V2 x, V2 y) { return {land(x.a, y.a), land(x.b, y.b)}; }
+inline V2 vmax(V2 x, V2 y) { return {vmax(x.a, y.a), vmax(x.b, y.b)}; }
+inline V2 vsqrt(V2 x) { return {vsqrt(x.a), vsqrt(x.b)}; }
+
+template <class T>
+T splat(double x);
+template <>
+inline V splat<V>(double x) {
+  return _mm256_set1_pd(x);
+}
+template <>
+inline V2 splat<V2>(double x) {
+  const V v = _mm256_set1_pd(x);
+  return {v, v};
+}
+template <class T>
+inline T all_true() {
+  const V t = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  if constexpr (sizeof(T) == sizeof(V)) return t; else return T{t, t};
+}
 
 /// Index of (i, j), i >= j, in a 6 x 6 lower triangle stored column by column.
 constexpr int tri(int i, int j) { return 6 * j - j * (j - 1) / 2 + (i - j); }
@@ -63,53 +96,54 @@ struct LanePair {
 /// K_O contribution of UPR limb `s` (+1: limb 1, base point (0, l2, 0); -1: limb 2 at (0, -l2, 0))
 /// at 4 values of gamma given by cos, sin. K: the 15 entries (pair_at order). Returns the mask
 /// of lanes whose limb compliance is positive definite (VsiKernel::add_upr_limb_lower).
-inline V upr_limb(const Params& p, const Row& r, V cg, V sg, double s, V K[kPairs]) {
+template <class T>
+inline T upr_limb(const Params& p, const Row& r, T cg, T sg, double s, T K[kPairs]) {
   const double sl1 = s * p.l1, By = s * p.l2;
   // A = o + s l1 v, v = (sb sg, cg, cb sg); d = A - B
-  const V dx = fma(bc(sl1 * r.sb), sg, bc(r.ox));
-  const V dy = fma(bc(sl1), cg, bc(-By));
-  const V dz = fma(bc(sl1 * r.cb), sg, bc(r.oz));
-  const V q = _mm256_sqrt_pd(fma(dx, dx, fma(dy, dy, mul(dz, dz))));
-  const V iq = dvd(bc(1.0), q);
-  const V ex = mul(dx, iq), ey = mul(dy, iq), ez = mul(dz, iq);
+  const T dx = fma(splat<T>(sl1 * r.sb), sg, splat<T>(r.ox));
+  const T dy = fma(splat<T>(sl1), cg, splat<T>(-By));
+  const T dz = fma(splat<T>(sl1 * r.cb), sg, splat<T>(r.oz));
+  const T q = vsqrt(fma(dx, dx, fma(dy, dy, mul(dz, dz))));
+  const T iq = dvd(splat<T>(1.0), q);
+  const T ex = mul(dx, iq), ey = mul(dy, iq), ez = mul(dz, iq);
   // local frame [a, u, e], a = u x e (u = (ux, 0, uz))
-  const V ux = bc(r.ux), uz = bc(r.uz);
-  const V ax = mul(bc(-r.uz), ey), ay = fnma(ux, ez, mul(uz, ex)), az = mul(ux, ey);
-  const V unx = bc(r.unx), unz = bc(r.unz), nnx = bc(r.nnx), nnz = bc(r.nnz);
+  const T ux = splat<T>(r.ux), uz = splat<T>(r.uz);
+  const T ax = mul(splat<T>(-r.uz), ey), ay = fnma(ux, ez, mul(uz, ex)), az = mul(ux, ey);
+  const T unx = splat<T>(r.unx), unz = splat<T>(r.unz), nnx = splat<T>(r.nnx), nnz = splat<T>(r.nnz);
   // the three wrenches in local axes: forces f0 = F^T e (actuation), f1 = F^T un (constraint
   // force); moment m2 = F^T n (constraint couple). Their moments about B (f0, f1) vanish.
-  const V f0x = fma(ax, ex, fma(ay, ey, mul(az, ez))), f0y = fma(ux, ex, mul(uz, ez)),
+  const T f0x = fma(ax, ex, fma(ay, ey, mul(az, ez))), f0y = fma(ux, ex, mul(uz, ez)),
           f0z = fma(ex, ex, fma(ey, ey, mul(ez, ez)));
-  const V f1x = fma(ax, unx, mul(az, unz)), f1y = bc(r.ux * r.unx + r.uz * r.unz), f1z = fma(ex, unx, mul(ez, unz));
-  const V m2x = fma(ax, nnx, mul(az, nnz)), m2y = bc(r.ux * r.nnx + r.uz * r.nnz), m2z = fma(ex, nnx, mul(ez, nnz));
+  const T f1x = fma(ax, unx, mul(az, unz)), f1y = splat<T>(r.ux * r.unx + r.uz * r.unz), f1z = fma(ex, unx, mul(ez, unz));
+  const T m2x = fma(ax, nnx, mul(az, nnz)), m2y = splat<T>(r.ux * r.nnx + r.uz * r.nnz), m2z = fma(ex, nnx, mul(ez, nnz));
   // cantilever compliance of the rod of length q (beam::cantilever_compliance)
-  const V q2 = mul(q, q), L3 = mul(mul(q2, q), bc(1.0 / 3.0)), L2 = mul(q2, bc(0.5));
-  const V g0 = fma(q, bc(p.H[0]), mul(L3, bc(p.H[4]))), g1 = fma(q, bc(p.H[1]), mul(L3, bc(p.H[3]))),
-          g2 = mul(q, bc(p.H[2])), g3 = mul(q, bc(p.H[3])), g4 = mul(q, bc(p.H[4])), g5 = mul(q, bc(p.H[5]));
-  const V c13 = mul(L2, bc(p.H[3])), c04 = mul(L2, bc(-p.H[4]));
+  const T q2 = mul(q, q), L3 = mul(mul(q2, q), splat<T>(1.0 / 3.0)), L2 = mul(q2, splat<T>(0.5));
+  const T g0 = fma(q, splat<T>(p.H[0]), mul(L3, splat<T>(p.H[4]))), g1 = fma(q, splat<T>(p.H[1]), mul(L3, splat<T>(p.H[3]))),
+          g2 = mul(q, splat<T>(p.H[2])), g3 = mul(q, splat<T>(p.H[3])), g4 = mul(q, splat<T>(p.H[4])), g5 = mul(q, splat<T>(p.H[5]));
+  const T c13 = mul(L2, splat<T>(p.H[3])), c04 = mul(L2, splat<T>(-p.H[4]));
   // limb compliance C = Wl^T G Wl (3 x 3, symmetric)
-  const V C00 = fma(g0, mul(f0x, f0x), fma(g1, mul(f0y, f0y), mul(g2, mul(f0z, f0z))));
-  const V C10 = fma(g0, mul(f1x, f0x), fma(g1, mul(f1y, f0y), mul(g2, mul(f1z, f0z))));
-  const V C11 = fma(g0, mul(f1x, f1x), fma(g1, mul(f1y, f1y), mul(g2, mul(f1z, f1z))));
-  const V C20 = fma(c13, mul(f0y, m2x), mul(c04, mul(f0x, m2y)));
-  const V C21 = fma(c13, mul(f1y, m2x), mul(c04, mul(f1x, m2y)));
-  const V C22 = fma(g3, mul(m2x, m2x), fma(g4, mul(m2y, m2y), mul(g5, mul(m2z, m2z))));
+  const T C00 = fma(g0, mul(f0x, f0x), fma(g1, mul(f0y, f0y), mul(g2, mul(f0z, f0z))));
+  const T C10 = fma(g0, mul(f1x, f0x), fma(g1, mul(f1y, f0y), mul(g2, mul(f1z, f0z))));
+  const T C11 = fma(g0, mul(f1x, f1x), fma(g1, mul(f1y, f1y), mul(g2, mul(f1z, f1z))));
+  const T C20 = fma(c13, mul(f0y, m2x), mul(c04, mul(f0x, m2y)));
+  const T C21 = fma(c13, mul(f1y, m2x), mul(c04, mul(f1x, m2y)));
+  const T C22 = fma(g3, mul(m2x, m2x), fma(g4, mul(m2y, m2y), mul(g5, mul(m2z, m2z))));
   // C = L D L^T
-  const V D0 = C00, iD0 = dvd(bc(1.0), D0);
-  const V L10 = mul(C10, iD0), L20 = mul(C20, iD0);
-  const V D1 = fnma(L10, C10, C11), iD1 = dvd(bc(1.0), D1);
-  const V U21 = fnma(L20, C10, C21);
-  const V L21 = mul(U21, iD1);
-  const V D2 = fnma(L21, U21, fnma(L20, C20, C22)), iD2 = dvd(bc(1.0), D2);
-  const V zero = _mm256_setzero_pd();
-  const V ok = land(gt(D0, zero), land(gt(D1, zero), gt(D2, zero)));
+  const T D0 = C00, iD0 = dvd(splat<T>(1.0), D0);
+  const T L10 = mul(C10, iD0), L20 = mul(C20, iD0);
+  const T D1 = fnma(L10, C10, C11), iD1 = dvd(splat<T>(1.0), D1);
+  const T U21 = fnma(L20, C10, C21);
+  const T L21 = mul(U21, iD1);
+  const T D2 = fnma(L21, U21, fnma(L20, C20, C22)), iD2 = dvd(splat<T>(1.0), D2);
+  const T zero = splat<T>(0.0);
+  const T ok = land(gt(D0, zero), land(gt(D1, zero), gt(D2, zero)));
   // J C^-1 J^T = sum_k Y_k Y_k^T / D_k with the rows Y = L^-1 J^T; J's columns about O
   // (components 0, 1, 2, 3, 5): w0 = [e; B x e], w1 = [un; B x un], w2 = [0; n], B = (0, By, 0)
-  const V by = bc(By);
-  const V w0[5] = {ex, ey, ez, mul(by, ez), mul(bc(-By), ex)};
-  const V w1[5] = {unx, zero, unz, bc(By * r.unz), bc(-By * r.unx)};
-  const V w2[5] = {zero, zero, zero, nnx, nnz};
-  V Y1[5], Y2[5], Z0[5], Z1[5], Z2[5];
+  const T by = splat<T>(By);
+  const T w0[5] = {ex, ey, ez, mul(by, ez), mul(splat<T>(-By), ex)};
+  const T w1[5] = {unx, zero, unz, splat<T>(By * r.unz), splat<T>(-By * r.unx)};
+  const T w2[5] = {zero, zero, zero, nnx, nnz};
+  T Y1[5], Y2[5], Z0[5], Z1[5], Z2[5];
 #pragma GCC unroll 5
   for (int c = 0; c < 5; ++c) {
     Y1[c] = fnma(L10, w0[c], w1[c]);
@@ -130,40 +164,41 @@ inline V upr_limb(const Params& p, const Row& r, V cg, V sg, double s, V K[kPair
 /// order) by L D L^T, with the singularity test of stiffness::vsi_from_lower (every pivot
 /// positive and above singular_tolerance times the largest diagonal entry of its 3 x 3 block).
 /// Returns the mask of the lanes that pass.
-inline V pose_vsi(const Row& r, const V A[21], V& kappa) {
+template <class T>
+inline T pose_vsi(const Row& r, const T A[21], T& kappa) {
   constexpr double tol = 1e-12;  // stiffness::singular_tolerance (asserted in vsi_map.cpp)
-  V L[6][6], U[6][6], iD[6];
-  const V zero = _mm256_setzero_pd();
-  V ok = all_true();
-  const V scale_t = mul(bc(tol), vmax(A[tri(0, 0)], vmax(A[tri(1, 1)], A[tri(2, 2)])));
-  const V scale_r = mul(bc(tol), vmax(A[tri(3, 3)], vmax(A[tri(4, 4)], A[tri(5, 5)])));
+  T L[6][6], U[6][6], iD[6];
+  const T zero = splat<T>(0.0);
+  T ok = all_true<T>();
+  const T scale_t = mul(splat<T>(tol), vmax(A[tri(0, 0)], vmax(A[tri(1, 1)], A[tri(2, 2)])));
+  const T scale_r = mul(splat<T>(tol), vmax(A[tri(3, 3)], vmax(A[tri(4, 4)], A[tri(5, 5)])));
 #pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) {
-    V d = A[tri(j, j)];
+    T d = A[tri(j, j)];
 #pragma GCC unroll 6
     for (int k = 0; k < j; ++k) d = fnma(L[j][k], U[j][k], d);
-    iD[j] = dvd(bc(1.0), d);
+    iD[j] = dvd(splat<T>(1.0), d);
     ok = land(ok, land(gt(d, zero), gt(d, j < 3 ? scale_t : scale_r)));
 #pragma GCC unroll 6
     for (int i = j + 1; i < 6; ++i) {
-      V t = A[tri(i, j)];
+      T t = A[tri(i, j)];
 #pragma GCC unroll 6
       for (int k = 0; k < j; ++k) t = fnma(L[i][k], U[j][k], t);
       U[i][j] = t;  // L_ij D_j
       L[i][j] = mul(t, iD[j]);
     }
   }
-  V y[6];
-  V sum = zero;
+  T y[6];
+  T sum = zero;
 #pragma GCC unroll 6
   for (int i = 0; i < 6; ++i) {
-    V t = bc(r.W_O[i]);
+    T t = splat<T>(r.W_O[i]);
 #pragma GCC unroll 6
     for (int k = 0; k < i; ++k) t = fnma(L[i][k], y[k], t);
     y[i] = t;
     sum = fma(mul(t, t), iD[i], sum);
   }
-  kappa = dvd(bc(1.0), sum);
+  kappa = dvd(splat<T>(1.0), sum);
   return ok;
 }
 
@@ -221,7 +256,20 @@ void vsi_row_avx2(const Params& p, const Row& r, const double* gamma, const doub
   }
   // limb 1 at every column, stored as 16 arrays (15 entries and the mask) of `stride` doubles
   const std::size_t stride = (nc + 3) & ~std::size_t(3);
-  for (std::size_t j0 = 0; j0 < nc; j0 += 4) {
+  std::size_t j0 = 0;
+  for (; j0 + 8 <= nc; j0 += 8) {  // 8 columns at a time, then blocks of 4 (the last one clamped)
+    V2 K[kPairs];
+    const V2 ok = upr_limb(p, r, V2{_mm256_loadu_pd(cg + j0), _mm256_loadu_pd(cg + j0 + 4)},
+                           V2{_mm256_loadu_pd(sg + j0), _mm256_loadu_pd(sg + j0 + 4)}, 1.0, K);
+#pragma GCC unroll 15
+    for (int k = 0; k < kPairs; ++k) {
+      _mm256_storeu_pd(scratch + k * stride + j0, K[k].a);
+      _mm256_storeu_pd(scratch + k * stride + j0 + 4, K[k].b);
+    }
+    _mm256_storeu_pd(scratch + kPairs * stride + j0, ok.a);
+    _mm256_storeu_pd(scratch + kPairs * stride + j0 + 4, ok.b);
+  }
+  for (; j0 < nc; j0 += 4) {
     V K[kPairs];
     const V ok = upr_limb(p, r, load_clamped(cg, j0, nc), load_clamped(sg, j0, nc), 1.0, K);
 #pragma GCC unroll 15
@@ -229,7 +277,30 @@ void vsi_row_avx2(const Params& p, const Row& r, const double* gamma, const doub
     _mm256_storeu_pd(scratch + kPairs * stride + j0, ok);
   }
   // pose j: K_pru + limb 1 at j + limb 1 at nc - 1 - j mirrored
-  for (std::size_t j0 = 0; j0 < nc; j0 += 4) {
+  for (j0 = 0; j0 + 8 <= nc; j0 += 8) {
+    V2 A2[21], kappa2;
+#pragma GCC unroll 21
+    for (int t = 0; t < 21; ++t) {
+      const int k = limb_pair(t);
+      if (k < 0) {
+        A2[t] = splat<V2>(r.K_pru[t]);
+        continue;
+      }
+      const double* x = scratch + k * stride;
+      const V2 kj{_mm256_loadu_pd(x + j0), _mm256_loadu_pd(x + j0 + 4)};
+      const V2 km{reverse(_mm256_loadu_pd(x + (nc - 4 - j0))), reverse(_mm256_loadu_pd(x + (nc - 8 - j0)))};
+      const Pair pr = pair_at(k);
+      const V2 s = add(splat<V2>(r.K_pru[t]), kj);
+      A2[t] = kSign5[pr.a] * kSign5[pr.b] > 0 ? add(s, km) : sub(s, km);
+    }
+    const double* x = scratch + kPairs * stride;
+    const V2 okj{_mm256_loadu_pd(x + j0), _mm256_loadu_pd(x + j0 + 4)};
+    const V2 okm{reverse(_mm256_loadu_pd(x + (nc - 4 - j0))), reverse(_mm256_loadu_pd(x + (nc - 8 - j0)))};
+    const V2 ok = land(land(okj, okm), pose_vsi(r, A2, kappa2));
+    store_lanes(kappa2.a, ok.a, PoseStatus::singular, 4, value + j0, status + j0);
+    store_lanes(kappa2.b, ok.b, PoseStatus::singular, 4, value + j0 + 4, status + j0 + 4);
+  }
+  for (; j0 < nc; j0 += 4) {
     const std::size_t n = nc - j0 < 4 ? nc - j0 : 4;
     auto at = [&](const double* x) {
       if (n == 4) return LanePair{_mm256_loadu_pd(x + j0), reverse(_mm256_loadu_pd(x + (nc - 4 - j0)))};
