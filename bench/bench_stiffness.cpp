@@ -135,8 +135,11 @@ BENCHMARK(BM_Map1001_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Mi
 
 // The dedicated kernel: `Pkm` as maps run it (the 4-lane AVX2 kernel where the CPU has it),
 // `PkmScalar` the scalar VsiKernel it falls back to (the kernel before the vector one).
-void map1001(benchmark::State& st, up::MapKernel kernel) {
-  const auto b = grid(1001), g = grid(1001);
+void map1001(benchmark::State& st, up::MapKernel kernel, bool symmetric = true) {
+  const auto b = grid(1001);
+  auto g = grid(1001);
+  if (!symmetric)  // -40 .. 39.92 deg: not symmetric about 0, both UPR limbs per pose
+    for (double& x : g) x -= 0.04 * units::deg;
   for (auto _ : st) {
     auto m = machines::upr_pru::vsi_map(kModel, wrench(), 400.0, b, g, {}, kernel);
     benchmark::DoNotOptimize(m.value.data());
@@ -148,6 +151,10 @@ void BM_Map1001_PkmScalar(benchmark::State& st) { map1001(st, up::MapKernel::sca
 BENCHMARK(BM_Map1001_PkmScalar)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 void BM_Map1001_Pkm(benchmark::State& st) { map1001(st, up::MapKernel::automatic); }
 BENCHMARK(BM_Map1001_Pkm)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+void BM_Map1001Asym_PkmScalar(benchmark::State& st) { map1001(st, up::MapKernel::scalar, false); }
+BENCHMARK(BM_Map1001Asym_PkmScalar)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+void BM_Map1001Asym_Pkm(benchmark::State& st) { map1001(st, up::MapKernel::automatic, false); }
+BENCHMARK(BM_Map1001Asym_Pkm)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
 

@@ -202,6 +202,20 @@ inline T pose_vsi(const Row& r, const T A[21], T& kappa) {
   return ok;
 }
 
+/// Both UPR limbs at 4 (or 8) gamma columns and the pose's kappa (grids not symmetric about 0).
+template <class T>
+inline T direct_poses(const Params& p, const Row& r, T cg, T sg, T& kappa) {
+  T K0[kPairs], K1[kPairs], A[21];
+  const T ok0 = upr_limb(p, r, cg, sg, 1.0, K0);
+  const T ok1 = upr_limb(p, r, cg, sg, -1.0, K1);
+#pragma GCC unroll 21
+  for (int t = 0; t < 21; ++t) {
+    const int k = limb_pair(t);
+    A[t] = k < 0 ? splat<T>(r.K_pru[t]) : add(add(splat<T>(r.K_pru[t]), K0[k]), K1[k]);
+  }
+  return land(land(ok0, ok1), pose_vsi(r, A, kappa));
+}
+
 inline void store_lanes(const V kappa, V ok, PoseStatus fail, std::size_t n, double* value, PoseStatus* status) {
   const V v = _mm256_blendv_pd(bc(__builtin_nan("")), kappa, ok);
   const int bits = _mm256_movemask_pd(ok);
@@ -233,24 +247,26 @@ void vsi_row_avx2(const Params& p, const Row& r, const double* gamma, const doub
   if (!mirrored) {
     const V half_pi = bc(kHalfPi);
     const V abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
-    for (std::size_t j0 = 0; j0 < nc; j0 += 4) {
-      const std::size_t n = nc - j0 < 4 ? nc - j0 : 4;
-      const V c = load_clamped(cg, j0, nc), s = load_clamped(sg, j0, nc);
-      const V reach = _mm256_cmp_pd(_mm256_and_pd(load_clamped(gamma, j0, nc), abs_mask), half_pi, _CMP_LT_OQ);
-      V K0[kPairs], K1[kPairs];
-      const V ok0 = upr_limb(p, r, c, s, 1.0, K0);
-      const V ok1 = upr_limb(p, r, c, s, -1.0, K1);
-#pragma GCC unroll 21
-      for (int t = 0; t < 21; ++t) {
-        const int k = limb_pair(t);
-        A[t] = k < 0 ? bc(r.K_pru[t]) : add(add(bc(r.K_pru[t]), K0[k]), K1[k]);
-      }
-      const V ok = land(land(ok0, ok1), pose_vsi(r, A, kappa));
-      // unreachable lanes first (their limbs are not evaluated by VsiKernel)
-      store_lanes(kappa, land(ok, reach), PoseStatus::singular, n, value + j0, status + j0);
+    // stores 4 poses; unreachable lanes (|gamma| >= 90 deg, whose limbs VsiKernel does not
+    // evaluate) take precedence over singular ones
+    auto store = [&](V kap, V ok, std::size_t j, std::size_t n) {
+      const V reach = _mm256_cmp_pd(_mm256_and_pd(load_clamped(gamma, j, nc), abs_mask), half_pi, _CMP_LT_OQ);
+      store_lanes(kap, land(ok, reach), PoseStatus::singular, n, value + j, status + j);
       const int unreach = ~_mm256_movemask_pd(reach);
       for (std::size_t l = 0; l < n; ++l)
-        if ((unreach >> l) & 1) status[j0 + l] = PoseStatus::unreachable;
+        if ((unreach >> l) & 1) status[j + l] = PoseStatus::unreachable;
+    };
+    std::size_t j0 = 0;
+    for (; j0 + 8 <= nc; j0 += 8) {
+      V2 kap;
+      const V2 ok = direct_poses(p, r, V2{_mm256_loadu_pd(cg + j0), _mm256_loadu_pd(cg + j0 + 4)},
+                                 V2{_mm256_loadu_pd(sg + j0), _mm256_loadu_pd(sg + j0 + 4)}, kap);
+      store(kap.a, ok.a, j0, 4);
+      store(kap.b, ok.b, j0 + 4, 4);
+    }
+    for (; j0 < nc; j0 += 4) {
+      const V ok = direct_poses(p, r, load_clamped(cg, j0, nc), load_clamped(sg, j0, nc), kappa);
+      store(kappa, ok, j0, nc - j0 < 4 ? nc - j0 : 4);
     }
     return;
   }
