@@ -122,7 +122,7 @@ TEST(VsiLanes, SymmetricGridsEqualScalar) {
   PKM_REQUIRE_AVX2();
   const auto m = up::Model::table1();
   std::mt19937 rng(11);
-  for (int nc : {1, 2, 3, 5, 6, 7, 8, 41, 100, 101}) {
+  for (int nc : {1, 2, 3, 5, 6, 7, 8, 23, 41, 100, 101}) {  // blocks of 12, 8, 4 and a tail
     const Vec6 W = random_wrench(rng);
     for (double z : {300.0, 380.0, 440.0})
       expect_same(m, W, z, grid_deg(-40, 40, 9), grid_deg(nc == 1 ? 0 : -40, nc == 1 ? 0 : 40, nc));
@@ -135,7 +135,7 @@ TEST(VsiLanes, AsymmetricGridsEqualScalar) {
   PKM_REQUIRE_AVX2();
   const auto m = up::Model::table1();
   std::mt19937 rng(12);
-  for (int nc : {1, 3, 4, 9, 50, 101}) {
+  for (int nc : {1, 3, 4, 9, 23, 50, 101}) {
     const Vec6 W = random_wrench(rng);
     expect_same(m, W, 350, grid_deg(-40, 40, 7), grid_deg(-40, 25, nc));
     expect_same(m, W, 400, grid_deg(-30, 45, 6), grid_deg(-10, 60, nc));

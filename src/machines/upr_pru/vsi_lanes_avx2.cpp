@@ -44,6 +44,19 @@ inline V2 gt(V2 x, V2 y) { return {gt(x.a, y.a), gt(x.b, y.b)}; }
 inline V2 land(V2 x, V2 y) { return {land(x.a, y.a), land(x.b, y.b)}; }
 inline V2 vmax(V2 x, V2 y) { return {vmax(x.a, y.a), vmax(x.b, y.b)}; }
 inline V2 vsqrt(V2 x) { return {vsqrt(x.a), vsqrt(x.b)}; }
+// and three
+struct V3 {
+  V a, b, c;
+};
+inline V3 add(V3 x, V3 y) { return {add(x.a, y.a), add(x.b, y.b), add(x.c, y.c)}; }
+inline V3 sub(V3 x, V3 y) { return {sub(x.a, y.a), sub(x.b, y.b), sub(x.c, y.c)}; }
+inline V3 mul(V3 x, V3 y) { return {mul(x.a, y.a), mul(x.b, y.b), mul(x.c, y.c)}; }
+inline V3 dvd(V3 x, V3 y) { return {dvd(x.a, y.a), dvd(x.b, y.b), dvd(x.c, y.c)}; }
+inline V3 fma(V3 x, V3 y, V3 z) { return {fma(x.a, y.a, z.a), fma(x.b, y.b, z.b), fma(x.c, y.c, z.c)}; }
+inline V3 fnma(V3 x, V3 y, V3 z) { return {fnma(x.a, y.a, z.a), fnma(x.b, y.b, z.b), fnma(x.c, y.c, z.c)}; }
+inline V3 gt(V3 x, V3 y) { return {gt(x.a, y.a), gt(x.b, y.b), gt(x.c, y.c)}; }
+inline V3 land(V3 x, V3 y) { return {land(x.a, y.a), land(x.b, y.b), land(x.c, y.c)}; }
+inline V3 vmax(V3 x, V3 y) { return {vmax(x.a, y.a), vmax(x.b, y.b), vmax(x.c, y.c)}; }
 
 template <class T>
 T splat(double x);
@@ -56,10 +69,14 @@ inline V2 splat<V2>(double x) {
   const V v = _mm256_set1_pd(x);
   return {v, v};
 }
+template <>
+inline V3 splat<V3>(double x) {
+  const V v = _mm256_set1_pd(x);
+  return {v, v, v};
+}
 template <class T>
 inline T all_true() {
-  const V t = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  if constexpr (sizeof(T) == sizeof(V)) return t; else return T{t, t};
+  return gt(splat<T>(1.0), splat<T>(0.0));  // all bits set
 }
 
 /// Index of (i, j), i >= j, in a 6 x 6 lower triangle stored column by column.
@@ -293,7 +310,33 @@ void vsi_row_avx2(const Params& p, const Row& r, const double* gamma, const doub
     _mm256_storeu_pd(scratch + kPairs * stride + j0, ok);
   }
   // pose j: K_pru + limb 1 at j + limb 1 at nc - 1 - j mirrored
-  for (j0 = 0; j0 + 8 <= nc; j0 += 8) {
+  for (j0 = 0; j0 + 12 <= nc; j0 += 12) {
+    V3 A3[21], kappa3;
+#pragma GCC unroll 21
+    for (int t = 0; t < 21; ++t) {
+      const int k = limb_pair(t);
+      if (k < 0) {
+        A3[t] = splat<V3>(r.K_pru[t]);
+        continue;
+      }
+      const double* x = scratch + k * stride;
+      const V3 kj{_mm256_loadu_pd(x + j0), _mm256_loadu_pd(x + j0 + 4), _mm256_loadu_pd(x + j0 + 8)};
+      const V3 km{reverse(_mm256_loadu_pd(x + (nc - 4 - j0))), reverse(_mm256_loadu_pd(x + (nc - 8 - j0))),
+                  reverse(_mm256_loadu_pd(x + (nc - 12 - j0)))};
+      const Pair pr = pair_at(k);
+      const V3 s = add(splat<V3>(r.K_pru[t]), kj);
+      A3[t] = kSign5[pr.a] * kSign5[pr.b] > 0 ? add(s, km) : sub(s, km);
+    }
+    const double* x = scratch + kPairs * stride;
+    const V3 okj{_mm256_loadu_pd(x + j0), _mm256_loadu_pd(x + j0 + 4), _mm256_loadu_pd(x + j0 + 8)};
+    const V3 okm{reverse(_mm256_loadu_pd(x + (nc - 4 - j0))), reverse(_mm256_loadu_pd(x + (nc - 8 - j0))),
+                 reverse(_mm256_loadu_pd(x + (nc - 12 - j0)))};
+    const V3 ok = land(land(okj, okm), pose_vsi(r, A3, kappa3));
+    store_lanes(kappa3.a, ok.a, PoseStatus::singular, 4, value + j0, status + j0);
+    store_lanes(kappa3.b, ok.b, PoseStatus::singular, 4, value + j0 + 4, status + j0 + 4);
+    store_lanes(kappa3.c, ok.c, PoseStatus::singular, 4, value + j0 + 8, status + j0 + 8);
+  }
+  for (; j0 + 8 <= nc; j0 += 8) {
     V2 A2[21], kappa2;
 #pragma GCC unroll 21
     for (int t = 0; t < 21; ++t) {
