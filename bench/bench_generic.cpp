@@ -1,13 +1,18 @@
 // The generic path (any machine from a file: loop closure + wrench systems + strain energy +
-// assembly) against the dedicated 2-UPR-PRU map kernel, on the 2-UPR-PRU of seed 000, in one
-// run: per pose and for a 401 x 401 map. Ratios: generic time / kernel time.
+// assembly) against the dedicated 2-UPR-PRU map kernel, in one run: per pose along a map row
+// on every gallery machine, the parts of a 2-UPR-PRU pose, and 401 x 401 maps. Ratios: generic
+// time / kernel time; the summary at the end also gives them per joint freedom (the kernel's
+// machine, the 2-UPR-PRU, has 12), "relative to their size".
 //
-//   build/bin/bench_generic                       # per pose and 401 x 401 maps (all cores)
+//   build/bin/bench_generic                       # everything (maps on all cores)
+//   build/bin/bench_generic --benchmark_filter=Pose   # per pose only (the summary table)
 //   bash bench/compare_generic.sh build           # pkm vsi-map 401 x 401 end to end, both ways
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <random>
+#include <cstdio>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "pkm/core/units.hpp"
@@ -121,6 +126,69 @@ void BM_PoseGenericVsiOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_PoseGenericVsiOnly);
 
+// Every gallery machine: per pose along a map row over its first two task coordinates with a
+// range (the outer at 30 % of its range, the inner stepping over its range in 401 columns, every
+// other coordinate at the middle of its range), closure warm-started from the previous pose
+// plus the VSI, as a map computes a pose. A pose that does not close is counted (`failed`).
+struct GalleryRow {
+  mechanism::Machine m;
+  std::vector<std::vector<double>> tasks;  // the row's 401 task vectors
+  int freedoms = 0;
+};
+
+GalleryRow gallery_row(const std::string& name) {
+  GalleryRow g;
+  g.m = machines::resolve(name).machine;
+  const auto& m = g.m;
+  std::vector<int> axes;
+  std::vector<double> task;
+  for (std::size_t k = 0; k < m.task.size(); ++k) {
+    const auto& t = m.task[k];
+    const double home = t.pose_index >= 0 ? m.home(t.pose_index) : 0.0;
+    if (t.has_range && t.max > t.min && axes.size() < 2) axes.push_back(static_cast<int>(k));
+    task.push_back(t.has_range ? 0.5 * (t.min + t.max) : home);
+  }
+  const auto& outer = m.task[static_cast<std::size_t>(axes.at(0))];
+  const auto& inner = m.task[static_cast<std::size_t>(axes.at(1))];
+  task[static_cast<std::size_t>(axes[0])] = outer.min + 0.3 * (outer.max - outer.min);
+  for (int j = 0; j < kRow; ++j) {
+    task[static_cast<std::size_t>(axes[1])] = inner.min + (inner.max - inner.min) * j / (kRow - 1);
+    g.tasks.push_back(task);
+  }
+  for (const auto& l : m.limbs)
+    for (const auto& J : l.joints) g.freedoms += mechanism::freedoms(J.type);
+  return g;
+}
+
+void BM_PoseGallery(benchmark::State& st, const std::string& name) {
+  const GalleryRow g = gallery_row(name);
+  mechanism::PoseData d;
+  mechanism::reset_to_home(g.m, d);
+  std::size_t j = 0;
+  double kappa = 0;
+  long iterations = 0, poses = 0, failed = 0;
+  for (auto _ : st) {
+    if (j == 0) mechanism::reset_to_home(g.m, d);  // a map row starts from home
+    const PoseStatus s = mechanism::close_loops(g.m, g.tasks[j], d);
+    iterations += d.iterations;
+    ++poses;
+    const PoseStatus sv = mechanism::vsi(g.m, d, wrench(), kappa);
+    failed += s == PoseStatus::ok && (sv == PoseStatus::ok || sv == PoseStatus::ill_conditioned) ? 0 : 1;
+    benchmark::DoNotOptimize(kappa);
+    j = (j + 1) % g.tasks.size();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()));
+  st.counters["newton_per_pose"] = static_cast<double>(iterations) / static_cast<double>(poses);
+  st.counters["failed"] = static_cast<double>(failed) / static_cast<double>(poses);
+  st.counters["limbs"] = static_cast<double>(g.m.limbs.size());
+  st.counters["freedoms"] = g.freedoms;
+}
+
+const std::vector<std::string>& gallery_names() {
+  static const std::vector<std::string> n = machines::builtin_names();
+  return n;
+}
+
 // 401 x 401 maps over (beta, gamma) at z = 400 mm on all cores: the kernel behind the
 // interface (built-in name) and the generic path (what a format-1 file runs).
 workspace::VsiMapRequest map_request(int n) {
@@ -156,6 +224,44 @@ void BM_Map401Generic(benchmark::State& st) {
 }
 BENCHMARK(BM_Map401Generic)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+/// The console output, and each run's CPU time per iteration (ns) kept for the summary.
+class Collect : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Iteration && r.time_unit == benchmark::kNanosecond) {
+        ns[r.benchmark_name()] = r.GetAdjustedCPUTime();
+        newton[r.benchmark_name()] = r.counters.count("newton_per_pose") ? double(r.counters.at("newton_per_pose")) : 0;
+        freedoms[r.benchmark_name()] = r.counters.count("freedoms") ? double(r.counters.at("freedoms")) : 0;
+      }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> ns, newton, freedoms;
+};
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const auto& n : gallery_names())
+    benchmark::RegisterBenchmark(("BM_PoseGallery/" + n).c_str(), [n](benchmark::State& st) { BM_PoseGallery(st, n); });
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Collect rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  const auto kernel = rep.ns.find("BM_PoseKernel");
+  if (kernel != rep.ns.end()) {
+    std::printf("\nPer pose along a map row, 1 thread; baseline the dedicated 2-UPR-PRU kernel (%.0f ns, 12 freedoms)\n",
+                kernel->second);
+    std::printf("%-12s %9s %6s %12s %12s %16s\n", "machine", "freedoms", "newton", "generic ns", "/ kernel",
+                "/ kernel / size");
+    for (const auto& n : gallery_names()) {
+      const std::string b = "BM_PoseGallery/" + n;
+      if (!rep.ns.count(b)) continue;
+      const double r = rep.ns[b] / kernel->second;
+      std::printf("%-12s %9.0f %6.2f %12.0f %11.1fx %15.1fx\n", n.c_str(), rep.freedoms[b], rep.newton[b], rep.ns[b], r,
+                  r * 12.0 / rep.freedoms[b]);
+    }
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,296 @@
+// Golden values of the generic path on every gallery machine (machines/*.yaml): for a few dozen
+// poses across each machine's ranges (cold from home, warm-started along a map row, and some
+// beyond the ranges) the closure status, the allocation-free VSI (mechanism::vsi) for a wrench,
+// and the single-pose result (stiffness::evaluate over stiffness_limbs: its VSI and the 6x6
+// compliance at o), plus a small vsi_map_generic grid. The values in
+// tests/data/generic_golden/<machine>.json were written (17 significant digits) by the code
+// before the generic-path speed-ups of issue 14; this test recomputes them with today's code
+// and compares at 1e-12 relative (a compliance entry against sqrt(C_ii C_jj), its scale).
+// Null-space bases are not unique: only basis-independent quantities are stored.
+//
+// Regenerate (only when the mathematics is meant to change):
+//   PKM_WRITE_GOLDEN=1 build/bin/test_generic_golden
+// writes tests/data/generic_golden/*.json in the source tree from the code as built.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/sweep.hpp"
+#include "pkm/stiffness/assembly.hpp"
+#include "pkm/workspace/vsi_map.hpp"
+
+using namespace pkm;
+namespace mech = pkm::mechanism;
+
+namespace {
+
+const std::vector<std::string> kGallery = {"2upr-pru", "3-prs", "3-rrr", "3ptt-2r",
+                                           "exechon", "hexaglide", "stewart", "tricept"};
+
+std::string golden_path(const std::string& name) {
+  return std::string(PKM_TEST_DATA_DIR) + "/generic_golden/" + name + ".json";
+}
+mech::Machine gallery(const std::string& n) {
+  return io::load_format1(std::string(PKM_SOURCE_DIR) + "/machines/" + n + ".yaml");
+}
+
+Vec6 wrench() { return (Vec6() << 0.3, -0.5, 1.0, 40.0, -60.0, 25.0).finished(); }
+
+/// Task range [lo, hi] of coordinate k (home when the file gives none).
+std::pair<double, double> range(const mech::Machine& m, std::size_t k) {
+  const auto& t = m.task[k];
+  const double home = t.pose_index >= 0 ? m.home(t.pose_index) : 0.0;
+  if (t.has_range) return {t.min, t.max};
+  return {home, home};
+}
+
+// ---- what one pose gives ------------------------------------------------------------------
+struct PoseResult {
+  std::string kind;  // cold, row, outside
+  std::vector<double> task;
+  std::string close, vsi, evaluate;  // statuses ("-" when not computed)
+  double kappa = 0, eval_kappa = 0;
+  std::vector<double> C_o;  // 36, row-major
+};
+
+void compute(const mech::Machine& m, mech::PoseData& d, PoseResult& r) {
+  const PoseStatus s = mech::close_loops(m, r.task, d);
+  r.close = to_string(s);
+  r.vsi = r.evaluate = "-";
+  r.C_o.clear();
+  if (s != PoseStatus::ok) return;
+  double kappa = 0;
+  const PoseStatus sv = mech::vsi(m, d, wrench(), kappa);
+  r.vsi = to_string(sv);
+  r.kappa = sv == PoseStatus::ok || sv == PoseStatus::ill_conditioned ? kappa : 0.0;
+  try {
+    const auto res = stiffness::evaluate(mech::stiffness_limbs(m, d), mech::reference_point(m, d), wrench());
+    r.evaluate = "ok";
+    r.eval_kappa = res.vsi;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) r.C_o.push_back(res.C_o(i, j));
+  } catch (const PoseError& e) {
+    r.evaluate = to_string(e.status());
+  } catch (const InvalidInput&) {
+    r.evaluate = "invalid";
+  }
+}
+
+/// The poses of one machine: 30 cold poses uniform over the ranges, 12 beyond them (1.6 and 3
+/// times the range about its middle), a warm-started row of 25 poses over the first coordinate
+/// whose range is not a point (others at 0.3 of their ranges).
+std::vector<PoseResult> poses(const mech::Machine& m) {
+  std::mt19937 rng(14);
+  std::vector<PoseResult> out;
+  const std::size_t n = m.task.size();
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0); };
+  for (int i = 0; i < 42; ++i) {
+    PoseResult r;
+    r.kind = i < 30 ? "cold" : "outside";
+    for (std::size_t k = 0; k < n; ++k) {
+      auto [lo, hi] = range(m, k);
+      if (i >= 30) {
+        const double mid = 0.5 * (lo + hi), half = (i < 36 ? 0.8 : 1.5) * (hi - lo);
+        lo = mid - half;
+        hi = mid + half;
+      }
+      r.task.push_back(uniform(lo, hi));
+    }
+    out.push_back(r);
+  }
+  std::size_t inner = 0;
+  while (inner + 1 < n && range(m, inner).first == range(m, inner).second) ++inner;
+  for (int j = 0; j < 25; ++j) {
+    PoseResult r;
+    r.kind = "row";
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto [lo, hi] = range(m, k);
+      r.task.push_back(k == inner ? lo + (hi - lo) * j / 24.0 : lo + 0.3 * (hi - lo));
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+/// Runs the poses as the golden file orders them: cold and outside poses from home, the row
+/// warm-started from its previous pose (from home at its first).
+void run(const mech::Machine& m, std::vector<PoseResult>& rs) {
+  mech::PoseData d;
+  bool in_row = false;
+  for (auto& r : rs) {
+    const bool row = r.kind == "row";
+    if (!row || !in_row) mech::reset_to_home(m, d);
+    in_row = row;
+    compute(m, d, r);
+  }
+}
+
+workspace::VsiMapRequest map_request(const mech::Machine& m) {
+  workspace::VsiMapRequest req;
+  const std::size_t n = m.task.size();
+  std::vector<int> axes;
+  for (std::size_t k = 0; k < n && axes.size() < 2; ++k)
+    if (range(m, k).first != range(m, k).second) axes.push_back(static_cast<int>(k));
+  req.outer = axes.at(0);
+  req.inner = axes.at(1);
+  auto values = [&](int k, int count) {
+    const auto [lo, hi] = range(m, static_cast<std::size_t>(k));
+    const double mid = 0.5 * (lo + hi), half = 0.575 * (hi - lo);  // 15 % beyond the range
+    std::vector<double> v;
+    for (int i = 0; i < count; ++i) v.push_back(mid - half + 2 * half * i / (count - 1));
+    return v;
+  };
+  req.outer_values = values(req.outer, 7);
+  req.inner_values = values(req.inner, 9);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto [lo, hi] = range(m, k);
+    req.task.push_back(lo + 0.6 * (hi - lo));
+  }
+  req.W_o = wrench();
+  return req;
+}
+
+// ---- the file -----------------------------------------------------------------------------
+std::string num(double v) { return fmt::format("{:.17g}", v); }
+std::string nums(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+void write_golden(const std::string& name) {
+  const auto m = gallery(name);
+  auto rs = poses(m);
+  run(m, rs);
+  const auto req = map_request(m);
+  const auto map = workspace::vsi_map_generic(m, req);
+  std::string s = "{\n";
+  s += fmt::format("  \"machine\": \"{}\",\n  \"wrench\": {},\n  \"poses\": [\n", name,
+                   nums({wrench().data(), wrench().data() + 6}));
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    const auto& r = rs[i];
+    s += fmt::format(
+        "    {{\"kind\": \"{}\", \"task\": {}, \"close\": \"{}\", \"vsi\": \"{}\", \"kappa\": {}, \"evaluate\": \"{}\", "
+        "\"eval_kappa\": {}, \"C_o\": {}}}{}\n",
+        r.kind, nums(r.task), r.close, r.vsi, num(r.kappa), r.evaluate, num(r.eval_kappa), nums(r.C_o),
+        i + 1 < rs.size() ? "," : "");
+  }
+  s += "  ],\n  \"map\": {\n";
+  s += fmt::format("    \"outer\": {}, \"inner\": {},\n    \"outer_values\": {},\n    \"inner_values\": {},\n",
+                   req.outer, req.inner, nums(req.outer_values), nums(req.inner_values));
+  s += fmt::format("    \"task\": {},\n", nums(req.task));
+  std::vector<double> status;
+  for (auto st : map.status) status.push_back(static_cast<double>(static_cast<int>(st)));
+  s += fmt::format("    \"status\": {},\n    \"value\": {}\n  }}\n}}\n", nums(status), nums(map.value));
+  std::ofstream(golden_path(name)) << s;
+}
+
+/// Relative deviation of a against b, b's scale `scale`.
+double rel(double a, double b, double scale) {
+  const double d = std::abs(a - b);
+  return d == 0 ? 0.0 : d / scale;
+}
+
+class GenericGolden : public testing::TestWithParam<std::string> {};
+
+TEST_P(GenericGolden, MatchesTheValuesOfTheCodeBeforeTheSpeedUps) {
+  const std::string name = GetParam();
+  if (std::getenv("PKM_WRITE_GOLDEN")) {
+    write_golden(name);
+    GTEST_SKIP() << "wrote " << golden_path(name);
+  }
+  std::ifstream in(golden_path(name));
+  ASSERT_TRUE(in) << golden_path(name);
+  const nlohmann::json g = nlohmann::json::parse(in);
+  const auto m = gallery(name);
+  std::vector<PoseResult> rs;
+  for (const auto& p : g["poses"]) {
+    PoseResult r;
+    r.kind = p["kind"];
+    r.task = p["task"].get<std::vector<double>>();
+    rs.push_back(r);
+  }
+  run(m, rs);
+  constexpr double tol = 1e-12;
+  double worst_kappa = 0, worst_C = 0;
+  int n_ok = 0;
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    const auto& p = g["poses"][i];
+    const auto& r = rs[i];
+    SCOPED_TRACE(fmt::format("{} pose {} ({})", name, i, r.kind));
+    ASSERT_EQ(r.close, p["close"].get<std::string>());
+    ASSERT_EQ(r.vsi, p["vsi"].get<std::string>());
+    ASSERT_EQ(r.evaluate, p["evaluate"].get<std::string>());
+    if (r.vsi == "ok" || r.vsi == "ill_conditioned") {
+      const double k0 = p["kappa"];
+      const double e = rel(r.kappa, k0, std::abs(k0));
+      worst_kappa = std::max(worst_kappa, e);
+      EXPECT_LE(e, tol) << "kappa " << num(r.kappa) << " golden " << num(k0);
+    }
+    if (r.evaluate == "ok") {
+      ++n_ok;
+      const double k0 = p["eval_kappa"];
+      const double e = rel(r.eval_kappa, k0, std::abs(k0));
+      worst_kappa = std::max(worst_kappa, e);
+      EXPECT_LE(e, tol) << "evaluate kappa " << num(r.eval_kappa) << " golden " << num(k0);
+      const auto C0 = p["C_o"].get<std::vector<double>>();
+      ASSERT_EQ(C0.size(), 36u);
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) {
+          const double scale = std::sqrt(std::abs(C0[6 * a + a] * C0[6 * b + b]));
+          const double ec = rel(r.C_o[static_cast<std::size_t>(6 * a + b)], C0[static_cast<std::size_t>(6 * a + b)], scale);
+          worst_C = std::max(worst_C, ec);
+          EXPECT_LE(ec, tol) << "C_o(" << a << ", " << b << ")";
+        }
+    }
+  }
+  // the map
+  const auto& gm = g["map"];
+  workspace::VsiMapRequest req;
+  req.outer = gm["outer"];
+  req.inner = gm["inner"];
+  req.outer_values = gm["outer_values"].get<std::vector<double>>();
+  req.inner_values = gm["inner_values"].get<std::vector<double>>();
+  req.task = gm["task"].get<std::vector<double>>();
+  const auto w = g["wrench"].get<std::vector<double>>();
+  for (int k = 0; k < 6; ++k) req.W_o(k) = w[static_cast<std::size_t>(k)];
+  const auto map = workspace::vsi_map_generic(m, req);
+  const auto status = gm["status"].get<std::vector<double>>();
+  const auto value = gm["value"].get<std::vector<double>>();
+  ASSERT_EQ(map.status.size(), status.size());
+  double worst_map = 0;
+  int map_ok = 0;
+  for (std::size_t k = 0; k < status.size(); ++k) {
+    EXPECT_EQ(static_cast<int>(map.status[k]), static_cast<int>(status[k])) << name << " map point " << k;
+    if (map.status[k] == PoseStatus::ok || map.status[k] == PoseStatus::ill_conditioned) {
+      ++map_ok;
+      const double e = rel(map.value[k], value[k], std::abs(value[k]));
+      worst_map = std::max(worst_map, e);
+      EXPECT_LE(e, tol) << name << " map point " << k;
+    }
+  }
+  std::printf("%-10s %d poses with a compliance, %d map points with kappa; worst relative deviation: kappa %.2e, "
+              "C_o %.2e, map %.2e\n",
+              name.c_str(), n_ok, map_ok, worst_kappa, worst_C, worst_map);
+}
+
+INSTANTIATE_TEST_SUITE_P(Gallery, GenericGolden, testing::ValuesIn(kGallery),
+                         [](const testing::TestParamInfo<std::string>& i) {
+                           std::string s = i.param;
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
+
+}  // namespace
