@@ -43,6 +43,42 @@ JointFrame frame_of(const Joint& J, const Motion& G, const double* v) {
   return f;
 }
 
+void frame_and_motion(const Joint& J, const Motion& G, const double* v, JointFrame& f, Motion& M) {
+  f.point = G(J.at);
+  switch (J.type) {
+    case JointType::R:
+      f.axis = G.R * J.axis;
+      f.axis2 = G.R * J.axis2;
+      M = rotation_about(J.axis, J.at, v[0]);
+      return;
+    case JointType::P:
+      f.axis = G.R * J.axis;
+      f.axis2 = G.R * J.axis2;
+      M = Motion{Mat3::Identity(), J.axis * v[0]};
+      return;
+    case JointType::U: {
+      const Motion M1 = rotation_about(J.axis, J.at, v[0]);
+      f.axis = G.R * J.axis;
+      // the second axis is moved by the first rotation
+      f.axis2 = G.R * (M1.R * J.axis2);
+      M = M1 * rotation_about(J.axis2, J.at, v[1]);
+      return;
+    }
+    case JointType::C:
+      f.axis = G.R * J.axis;
+      f.axis2 = G.R * J.axis2;
+      M = rotation_about(J.axis, J.at, v[0]) * Motion{Mat3::Identity(), J.axis * v[1]};
+      return;
+    case JointType::S: {
+      f.axis = G.R.col(2);
+      f.axis2 = G.R.col(0);
+      const Mat3 Rs = exp_so3(Vec3(v[0], v[1], v[2]));
+      M = Motion{Rs, J.at - Rs * J.at};
+      return;
+    }
+  }
+}
+
 double machine_length(const Machine& m) {
   const Vec3 p0 = m.home.head<3>();
   double L = 1.0;
@@ -113,11 +149,13 @@ void reset_to_home(const Machine& m, PoseData& d) {
     if (!task[static_cast<std::size_t>(k)]) w->free_index[static_cast<std::size_t>(w->n_free++)] = k;
   d.q.assign(m.limbs.size(), {});
   w->limbs.resize(m.limbs.size());
-  int off = 0;
+  int off = 0, joint_off = 0;
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const Limb& L = m.limbs[i];
     LimbLayout& lay = w->limbs[i];
     lay.offset = off;
+    lay.joint_offset = joint_off;
+    joint_off += static_cast<int>(L.joints.size());
     lay.freedoms = 0;
     for (std::size_t j = 0; j < L.joints.size(); ++j) {
       if (static_cast<int>(j) == L.actuated) lay.actuated_col = lay.freedoms;
@@ -135,8 +173,19 @@ void reset_to_home(const Machine& m, PoseData& d) {
   w->R_home = platform_rotation(m, m.home.tail<3>());
   w->theta = Eigen::VectorXd::Zero(off);
   w->T.setZero(6, off);
-  w->J.setZero(w->n_eq, w->n_unknown);
-  w->N.setZero(w->n_unknown, w->n_unknown);
+  w->Jt.setZero(6, off);
+  w->F.setZero(6, w->n_free);
+  w->S.setZero(w->n_free, w->n_free);
+  w->Lb.resize(m.limbs.size());
+  w->Xb.resize(m.limbs.size());
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    w->Lb[i].setZero(w->limbs[i].freedoms, w->limbs[i].freedoms);
+    w->Xb[i].setZero(w->limbs[i].freedoms, w->n_free);
+  }
+  w->frames.assign(static_cast<std::size_t>(joint_off), JointFrame{});
+  w->link_R.assign(static_cast<std::size_t>(joint_off), Mat3::Identity());
+  w->wrenches.assign(m.limbs.size(), WrenchBasis{});
+  w->solved = false;
   w->e.setZero(w->n_eq);
   w->g.setZero(w->n_unknown);
   w->dx.setZero(w->n_unknown);
@@ -158,8 +207,10 @@ void reset_to_home(const Machine& m, PoseData& d) {
   w->task_start.setZero(static_cast<Eigen::Index>(m.task.size()));
   w->theta_last = w->theta;
   w->theta_prev = w->theta;
+  w->theta_prev2 = w->theta;
   w->task_last = w->task_start;
   w->task_prev = w->task_start;
+  w->task_prev2 = w->task_start;
 
   // home twists and ranks
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {

@@ -10,6 +10,7 @@
 
 #include "pkm/core/units.hpp"
 #include "work.hpp"
+#include "wrench_system.hpp"
 
 namespace pkm::mechanism {
 
@@ -18,7 +19,8 @@ namespace {
 using Work = PoseData::Work;
 
 /// Residual and Jacobian at the configuration (d.pose, w.theta); returns the largest residual
-/// component (mm). Also fills the current joint twists w.T and the per-limb residuals.
+/// component (mm). Also fills the current joint twists w.T, the joint frames and link rotations
+/// and the per-limb residuals.
 double linearise(const Machine& m, PoseData& d, Work& w) {
   d.p = d.pose.head<3>();
   d.R = platform_rotation(m, d.pose.tail<3>());
@@ -31,41 +33,51 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
     Racc = Racc * Eigen::AngleAxisd(d.pose(3 + k), a).toRotationMatrix();
   }
   const double L = w.L;
-  w.J.setZero();
+  // the free coordinates' block, the same in every limb's rows
+  w.F.setZero();
+  for (int f = 0; f < w.n_free; ++f) {
+    const int idx = w.free_index[static_cast<std::size_t>(f)];
+    if (idx < 3)
+      w.F(idx, f) = -1.0;
+    else
+      w.F.block<3, 1>(3, f) = -L * wa[idx - 3];
+  }
+  double r_max = 0;
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const LimbLayout& lay = w.limbs[i];
+    const Limb& limb = m.limbs[i];
     int c = lay.offset;
-    const Motion G = walk_limb(m.limbs[i], w.theta.data() + lay.offset,
-                               [&](int, const Joint& J, const Motion& Gb, const JointFrame& f, const double*) {
+    const auto jo = static_cast<std::size_t>(lay.joint_offset);
+    const Motion G = walk_limb(limb, w.theta.data() + lay.offset,
+                               [&](int j, const Joint& J, const Motion& Gb, const JointFrame& f, const double*) {
                                  const int nf = freedoms(J.type);
                                  joint_twists(J, Gb, f, w.T.middleCols(c, nf));
+                                 w.frames[jo + static_cast<std::size_t>(j)] = f;
+                                 if (j > 0) w.link_R[jo + static_cast<std::size_t>(j) - 1] = Gb.R;
                                  c += nf;
                                });
+    if (!limb.joints.empty()) w.link_R[jo + limb.joints.size() - 1] = G.R;
     const Vec3 pi = G(w.p_home);
     const Mat3 Ri = G.R * w.R_home;
     const auto r = static_cast<Eigen::Index>(6 * i);
     w.e.segment<3>(r) = pi - d.p;
     w.e.segment<3>(r + 3) = L * log_so3(Ri * d.R.transpose());
-    w.limb_residual(static_cast<Eigen::Index>(i)) = w.e.segment<6>(r).cwiseAbs().maxCoeff();
+    const double ri = w.e.segment<6>(r).cwiseAbs().maxCoeff();
+    w.limb_residual(static_cast<Eigen::Index>(i)) = ri;
+    r_max = std::max(r_max, ri);
     for (int k = 0; k < lay.freedoms; ++k) {
-      const Eigen::Index col = w.n_free + lay.offset + k;
-      const Vec6 t = w.T.col(lay.offset + k);
-      w.J.block<3, 1>(r, col) = t.head<3>() + t.tail<3>().cross(pi);
-      w.J.block<3, 1>(r + 3, col) = L * t.tail<3>();
-    }
-    for (int f = 0; f < w.n_free; ++f) {
-      const int idx = w.free_index[static_cast<std::size_t>(f)];
-      if (idx < 3)
-        w.J(r + idx, f) = -1.0;
-      else
-        w.J.block<3, 1>(r + 3, f) = -L * wa[idx - 3];
+      const Eigen::Index col = lay.offset + k;
+      const Vec6 t = w.T.col(col);
+      w.Jt.block<3, 1>(0, col) = t.head<3>() + t.tail<3>().cross(pi);
+      w.Jt.block<3, 1>(3, col) = L * t.tail<3>();
     }
   }
-  return w.e.cwiseAbs().maxCoeff();
+  return r_max;
 }
 
 /// In-place Cholesky of the lower triangle of an SPD matrix; false unless every pivot > 0.
-bool cholesky_lower(Eigen::MatrixXd& A) {
+template <typename Mat>
+bool cholesky_lower(Mat& A) {
   const Eigen::Index n = A.rows();
   for (Eigen::Index j = 0; j < n; ++j) {
     double dj = A(j, j);
@@ -82,52 +94,98 @@ bool cholesky_lower(Eigen::MatrixXd& A) {
   return true;
 }
 
+/// x := L^-1 x (forward substitution on the lower factor L), x of size n at x[0], stride 1.
+template <typename Mat>
+void forward(const Mat& L, double* x) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double s = x[i];
+    for (Eigen::Index k = 0; k < i; ++k) s -= L(i, k) * x[k];
+    x[i] = s / L(i, i);
+  }
+}
+/// x := L^-T x (back substitution).
+template <typename Mat>
+void backward(const Mat& L, double* x) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    double s = x[i];
+    for (Eigen::Index k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
+    x[i] = s / L(i, i);
+  }
+}
+
 /// Least-squares step J dx = -e: (Js^T Js + mu I) y = -Js^T e, Js = J D^-1, dx = D^-1 y.
+/// J is block-sparse: the columns of limb i's freedoms are zero outside its six rows (Jt), so
+/// the normal matrix is block diagonal but for the free coordinates, which every limb shares
+/// (F): the limbs' blocks are factored one by one and the free coordinates solved on their Schur
+/// complement (Cholesky of the whole matrix with the free coordinates last: no fill-in).
 bool solve_step(Work& w) {
-  // J is block-sparse: the columns of limb i's freedoms are zero outside its six rows, so their
-  // products use those rows only and columns of different limbs are orthogonal
-  const Eigen::Index n = w.n_unknown, nf = w.n_free;
+  const Eigen::Index nf = w.n_free;
+  const auto nl = static_cast<double>(w.limbs.size());
   for (Eigen::Index k = 0; k < nf; ++k) {
-    const double c = w.J.col(k).norm();
+    const double c = std::sqrt(nl * w.F.col(k).squaredNorm());
     w.colscale(k) = c > 0 ? c : 1.0;
   }
   for (std::size_t i = 0; i < w.limbs.size(); ++i)
     for (int k = 0; k < w.limbs[i].freedoms; ++k) {
-      const Eigen::Index col = nf + w.limbs[i].offset + k;
-      const double c = w.J.col(col).segment<6>(static_cast<Eigen::Index>(6 * i)).norm();
-      w.colscale(col) = c > 0 ? c : 1.0;
+      const Eigen::Index col = w.limbs[i].offset + k;
+      const double c = w.Jt.col(col).norm();
+      w.colscale(nf + col) = c > 0 ? c : 1.0;
     }
   constexpr double mu = 1e-13;
+  Vec6 e_sum = Vec6::Zero();
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) e_sum += w.e.segment<6>(static_cast<Eigen::Index>(6 * i));
   for (Eigen::Index b = 0; b < nf; ++b) {
-    for (Eigen::Index a = b; a < n; ++a) w.N(a, b) = w.J.col(a).dot(w.J.col(b)) / (w.colscale(a) * w.colscale(b));
-    w.N(b, b) += mu;
-    w.g(b) = -w.J.col(b).dot(w.e) / w.colscale(b);
+    for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) = nl * w.F.col(a).dot(w.F.col(b)) / (w.colscale(a) * w.colscale(b));
+    w.S(b, b) += mu;
+    w.g(b) = -w.F.col(b).dot(e_sum) / w.colscale(b);
   }
   for (std::size_t i = 0; i < w.limbs.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(6 * i);
-    const Eigen::Index c0 = nf + w.limbs[i].offset, c1 = c0 + w.limbs[i].freedoms;
-    for (Eigen::Index b = c0; b < c1; ++b) {
-      const auto Jb = w.J.col(b).segment<6>(r);
-      for (Eigen::Index a = b; a < c1; ++a)
-        w.N(a, b) = w.J.col(a).segment<6>(r).dot(Jb) / (w.colscale(a) * w.colscale(b));
-      for (Eigen::Index a = c1; a < n; ++a) w.N(a, b) = 0;
-      w.N(b, b) += mu;
-      w.g(b) = -Jb.dot(w.e.segment<6>(r)) / w.colscale(b);
+    const Eigen::Index c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
+    const double* cs = w.colscale.data() + nf + c0;
+    auto& Lm = w.Lb[i];
+    for (Eigen::Index b = 0; b < k; ++b) {
+      const auto Jb = w.Jt.col(c0 + b);
+      for (Eigen::Index a = b; a < k; ++a) Lm(a, b) = w.Jt.col(c0 + a).dot(Jb) / (cs[a] * cs[b]);
+      Lm(b, b) += mu;
+      w.g(nf + c0 + b) = -Jb.dot(w.e.segment<6>(r)) / cs[b];
+    }
+    if (!cholesky_lower(Lm)) return false;
+    double* z = w.g.data() + nf + c0;
+    forward(Lm, z);
+    if (nf == 0) continue;
+    auto& X = w.Xb[i];
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (Eigen::Index a = 0; a < k; ++a) X(a, f) = w.Jt.col(c0 + a).dot(w.F.col(f)) / (cs[a] * w.colscale(f));
+    for (Eigen::Index f = 0; f < nf; ++f) forward(Lm, X.col(f).data());
+    for (Eigen::Index b = 0; b < nf; ++b) {
+      for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) -= X.col(a).dot(X.col(b));
+      double s = 0;
+      for (Eigen::Index a = 0; a < k; ++a) s += X(a, b) * z[a];
+      w.g(b) -= s;
     }
   }
-  if (!cholesky_lower(w.N)) return false;
-  // forward and back substitution on the lower factor
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double s = w.g(i);
-    for (Eigen::Index k = 0; k < i; ++k) s -= w.N(i, k) * w.g(k);
-    w.g(i) = s / w.N(i, i);
+  if (nf > 0) {
+    if (!cholesky_lower(w.S)) return false;
+    forward(w.S, w.g.data());
+    backward(w.S, w.g.data());
   }
-  for (Eigen::Index i = n - 1; i >= 0; --i) {
-    double s = w.g(i);
-    for (Eigen::Index k = i + 1; k < n; ++k) s -= w.N(k, i) * w.g(k);
-    w.g(i) = s / w.N(i, i);
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
+    const Eigen::Index c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
+    double* z = w.g.data() + nf + c0;
+    if (nf > 0) {
+      const auto& X = w.Xb[i];
+      for (Eigen::Index a = 0; a < k; ++a) {
+        double s = 0;
+        for (Eigen::Index f = 0; f < nf; ++f) s += X(a, f) * w.g(f);
+        z[a] -= s;
+      }
+    }
+    backward(w.Lb[i], z);
   }
-  for (Eigen::Index k = 0; k < n; ++k) w.dx(k) = w.g(k) / w.colscale(k);
+  for (Eigen::Index k = 0; k < w.n_unknown; ++k) w.dx(k) = w.g(k) / w.colscale(k);
   return w.dx.allFinite();
 }
 
@@ -203,11 +261,13 @@ std::string task_text(const Machine& m, const std::vector<double>& task) {
 
 /// Singular unless every limb keeps its home ranks (all twists, passive twists + 1 for the
 /// actuated joint). Uses the twists of the last linearise().
-bool check_ranks(const Machine& m, PoseData& d, const Work& w, const std::vector<double>& task) {
+/// Keeps each limb's wrench system (the rank test's QR gives it) for vsi().
+bool check_ranks(const Machine& m, PoseData& d, Work& w, const std::vector<double>& task) {
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const LimbLayout& lay = w.limbs[i];
-    int ra = 0, rp = 0;
-    limb_ranks(w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, d.p, w.L, ra, rp);
+    WrenchBasis& wb = w.wrenches[i];
+    wrench_basis(w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, d.p, w.L, wb);
+    const int ra = wb.rank_all, rp = wb.rank_passive;
     if (ra != lay.rank_all) {
       d.status = PoseStatus::singular;
       d.message = fmt::format(
@@ -392,27 +452,46 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   w.pose_start = d.pose;
   w.pose_acc = d.pose;
 
-  // first-order predictor: when the start is the last converged configuration and the target
-  // continues the line of the last two task values (as along a map row), Newton's first attempt
-  // starts from the linear extrapolation of the last two configurations (fewer iterations); a
-  // failed attempt falls back to the start as before
-  if (w.n_converged == 2 && w.theta == w.theta_last && d.pose == w.pose_last) {
-    double d11 = 0, d12 = 0, d22 = 0;
+  // predictor: when the start is the last converged configuration and the target continues the
+  // line of the last task values (as along a map row), Newton's first attempt starts from the
+  // extrapolation of the last configurations: quadratic through the last three when they lie on
+  // that line too (one Newton iteration a pose along a map row), else linear through the last
+  // two (fewer iterations than from the start); a failed attempt falls back to the start as before
+  w.solved = false;
+  if (w.n_converged >= 2 && w.theta == w.theta_last && d.pose == w.pose_last) {
+    double d11 = 0, d12 = 0, d22 = 0, d10 = 0, d00 = 0;
     for (std::size_t i = 0; i < task.size(); ++i) {
       if (m.task[i].pose_index < 0) continue;
       const auto k = static_cast<Eigen::Index>(i);
       const double a = w.task_last(k) - w.task_prev(k), b = task[i] - w.task_last(k);
+      const double a0 = w.task_prev(k) - w.task_prev2(k);
       d11 += a * a;
       d12 += a * b;
       d22 += b * b;
+      d10 += a * a0;
+      d00 += a0 * a0;
     }
     const double lambda = d11 > 0 ? d12 / d11 : 0;
     const bool collinear = d11 > 0 && d22 - lambda * d12 <= 1e-12 * d22;  // |b - lambda a|^2 small
     if (collinear && lambda > 0 && lambda <= 2) {
-      w.theta += lambda * (w.theta_last - w.theta_prev);
-      for (int f = 0; f < w.n_free; ++f) {
-        const int idx = w.free_index[static_cast<std::size_t>(f)];
-        d.pose(idx) += lambda * (w.pose_last(idx) - w.pose_prev(idx));
+      // the step before the last, in units of the last: mu (> 0 in line and the same way)
+      const double mu = d10 / d11;
+      const bool quadratic = w.n_converged >= 3 && d00 > 0 && d00 - mu * d10 <= 1e-12 * d00 && mu >= 0.5 && mu <= 2;
+      if (quadratic) {
+        // Lagrange weights of the nodes 0 (last), -1 (prev), -1 - mu (prev2) at lambda
+        const double l0 = (lambda + 1) * (lambda + 1 + mu) / (1 + mu), l1 = -lambda * (lambda + 1 + mu) / mu,
+                     l2 = lambda * (lambda + 1) / (mu * (1 + mu));
+        w.theta = l0 * w.theta_last + l1 * w.theta_prev + l2 * w.theta_prev2;
+        for (int f = 0; f < w.n_free; ++f) {
+          const int idx = w.free_index[static_cast<std::size_t>(f)];
+          d.pose(idx) = l0 * w.pose_last(idx) + l1 * w.pose_prev(idx) + l2 * w.pose_prev2(idx);
+        }
+      } else {
+        w.theta += lambda * (w.theta_last - w.theta_prev);
+        for (int f = 0; f < w.n_free; ++f) {
+          const int idx = w.free_index[static_cast<std::size_t>(f)];
+          d.pose(idx) += lambda * (w.pose_last(idx) - w.pose_prev(idx));
+        }
       }
     }
   }
@@ -471,20 +550,28 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
     return d.status;
   }
   store_theta(m, d, w);
+  w.theta_prev2.swap(w.theta_prev);
   w.theta_prev.swap(w.theta_last);
   w.theta_last = w.theta;
+  w.pose_prev2 = w.pose_prev;
   w.pose_prev = w.pose_last;
   w.pose_last = d.pose;
+  w.task_prev2.swap(w.task_prev);
   w.task_prev.swap(w.task_last);
   for (std::size_t i = 0; i < task.size(); ++i) w.task_last(static_cast<Eigen::Index>(i)) = task[i];
-  w.n_converged = std::min(2, w.n_converged + 1);
+  w.n_converged = std::min(3, w.n_converged + 1);
   d.status = PoseStatus::ok;
   d.message.clear();
   // a pose that closes outside the joint limits is not reachable (before the singularity test:
   // such a pose cannot be reached at all)
   if (!check_limits(m, d, task)) return d.status;
   // w.T holds the twists of the converged configuration (the last linearise())
-  check_ranks(m, d, w, task);
+  if (check_ranks(m, d, w, task)) {
+    w.solved = true;
+    w.solved_pose = d.pose;
+    w.solved_p = d.p;
+    w.solved_R = d.R;
+  }
   return d.status;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pkm/mechanism/pose.hpp"
+#include "pkm/spatial/screw.hpp"
 
 namespace pkm::mechanism {
 
@@ -69,6 +70,9 @@ void joint_twists(const Joint& J, const Motion& G, const JointFrame& f, Out&& ou
   }
 }
 
+/// frame_of() and joint_motion() together, each sine and cosine once (the same numbers).
+void frame_and_motion(const Joint& J, const Motion& G, const double* v, JointFrame& f, Motion& M);
+
 /// Walks limb `L` from the base with its joint values v (d.q layout): calls
 /// visit(joint index, joint, motion before the joint, frame, values of the joint) and returns
 /// the motion of the last body (the platform as this limb carries it from home).
@@ -77,9 +81,11 @@ Motion walk_limb(const Limb& L, const double* v, Visit&& visit) {
   Motion G;
   for (std::size_t j = 0; j < L.joints.size(); ++j) {
     const Joint& J = L.joints[j];
-    const JointFrame f = frame_of(J, G, v);
+    JointFrame f;
+    Motion M;
+    frame_and_motion(J, G, v, f, M);
     visit(static_cast<int>(j), J, G, f, v);
-    G = G * joint_motion(J, v);
+    G = G * M;
     v += freedoms(J.type);
   }
   return G;
@@ -112,9 +118,19 @@ inline constexpr double kRankTol = 1e-9;
 /// Rank of the scaled twists (columns), allocation-free.
 int twist_rank(const LimbTwists& S);
 
+/// A limb's wrench system at one configuration: [actuation wrench (unit work on the actuated
+/// twist); constraint wrenches], about O, with the ranks of its twists.
+struct WrenchBasis {
+  spatial::ScrewSet W_O;
+  int n_act = 0;             ///< 1 if W_O starts with an actuation wrench
+  int rank_all = 0, rank_passive = 0;
+  bool actuation_ok = true;  ///< false when the actuated twist lies in the span of the passive ones
+};
+
 /// Per-limb layout and home ranks.
 struct LimbLayout {
   int offset = 0;         ///< first freedom in the flat joint vector
+  int joint_offset = 0;   ///< first joint in the flat per-joint arrays
   int freedoms = 0;       ///< number of freedoms
   int actuated_col = -1;  ///< freedom index (within the limb) of the actuated joint, or -1
   int rank_all = 0;       ///< rank of all joint twists at home
@@ -142,19 +158,42 @@ struct mechanism::PoseData::Work {
 
   Eigen::VectorXd theta;                    ///< flat joint values (S: rotation vectors)
   Eigen::Matrix<double, 6, Eigen::Dynamic> T;  ///< current joint twists about O, 6 x n_theta
-  Eigen::MatrixXd J, N;                     ///< Jacobian n_eq x n_unknown, normal matrix
+  /// The closure Jacobian by blocks: limb i's rows (6) against its own freedoms are the
+  /// columns lay.offset.. of Jt (every other entry of those columns is zero); against the free
+  /// pose coordinates every limb has the same 6 x n_free block F.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Jt;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> F;
   Eigen::VectorXd e, g, dx, colscale;       ///< residual, gradient, step, column scales
+  /// Per limb: the Cholesky factor of its diagonal block of the normal matrix and L^-1 of its
+  /// coupling with the free coordinates (the Schur complement solve of solve_step()).
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLimbFreedoms, kMaxLimbFreedoms>;
+  using Coupling = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLimbFreedoms, 6>;
+  std::vector<Block> Lb;
+  std::vector<Coupling> Xb;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> S;  ///< Schur complement (free)
+  /// Per joint of every limb (LimbLayout::joint_offset), from the last linearise(): the joint's
+  /// frame and the rotation from home of the link after it.
+  std::vector<JointFrame> frames;
+  std::vector<Mat3> link_R;
+  /// Per limb, from the rank test of the last successful close_loops(): its wrench system.
+  std::vector<WrenchBasis> wrenches;
+  /// The configuration those belong to (valid when solved): vsi() uses them when d is still
+  /// at it (pose and the joint values equal to theta).
+  bool solved = false;
+  Vec6 solved_pose = Vec6::Zero();
+  Vec3 solved_p = Vec3::Zero();
+  Mat3 solved_R = Mat3::Identity();
   Eigen::VectorXd limb_residual;            ///< per limb, mm
   Eigen::VectorXd unit_scale;               ///< per unknown: 1 (mm) or L (rad -> mm)
   // configurations: start of close_loops, last accepted continuation step
   Eigen::VectorXd theta_start, theta_acc;
   Vec6 pose_start = Vec6::Zero(), pose_acc = Vec6::Zero();
   Eigen::VectorXd task_start;               ///< task values of the start configuration
-  // the last two converged configurations of close_loops (for the first-order predictor of a
-  // warm start that continues along a line of task values, as along a map row)
-  int n_converged = 0;                       ///< how many of them are valid (0..2)
-  Eigen::VectorXd theta_last, theta_prev;
-  Vec6 pose_last = Vec6::Zero(), pose_prev = Vec6::Zero();
-  Eigen::VectorXd task_last, task_prev;      ///< their task values (pose task coordinates)
+  // the last three converged configurations of close_loops (for the predictor of a warm start
+  // that continues along a line of task values, as along a map row)
+  int n_converged = 0;                       ///< how many of them are valid (0..3)
+  Eigen::VectorXd theta_last, theta_prev, theta_prev2;
+  Vec6 pose_last = Vec6::Zero(), pose_prev = Vec6::Zero(), pose_prev2 = Vec6::Zero();
+  Eigen::VectorXd task_last, task_prev, task_prev2;  ///< their task values (pose task coordinates)
 };
 }  // namespace pkm

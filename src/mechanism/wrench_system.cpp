@@ -1,6 +1,7 @@
 #include "wrench_system.hpp"
 
 #include <Eigen/SVD>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
@@ -25,7 +26,125 @@ int null_space(const ScaledT& A, spatial::ScrewSet& N) {
   N = svd.matrixV().rightCols(6 - rank);
   return rank;
 }
+
+/// Constraint wrench from a unit scaled null vector: unit force, or unit couple when the force
+/// is a small part of it (in the scaled metric, where the column has unit norm): a threshold of
+/// 1e-3 bounds the blow-up of a nearly pure couple scaled as a force (a 1e-8 threshold made the
+/// limb compliance ill-conditioned, falsely singular, at isolated poses of the Exechon).
+Vec6 constraint_wrench(const Vec6& n, const Vec3& c, double L) {
+  Vec6 W = unscaled_wrench(n, c, L);
+  W /= n.head<3>().norm() > 1e-3 ? W.head<3>().norm() : W.tail<3>().norm();
+  return W;
+}
+
+/// The general path: two SVD null spaces (any number of twists, any rank).
+void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                      const Vec3& c, double L, WrenchBasis& s) {
+  const auto n = static_cast<int>(T.cols());
+  ScaledT A(n, 6), P(n > 0 && actuated_col >= 0 ? n - 1 : n, 6);
+  for (int q = 0, r = 0; q < n; ++q) {
+    A.row(q) = scaled_twist(T.col(q), c, L).transpose();
+    if (q != actuated_col) P.row(r++) = A.row(q);
+  }
+  spatial::ScrewSet Nc, Np;
+  s.rank_all = null_space(A, Nc);
+  s.n_act = actuated_col >= 0 ? 1 : 0;
+  s.W_O.resize(6, s.n_act + Nc.cols());
+  s.actuation_ok = true;
+  if (s.n_act) {
+    s.rank_passive = null_space(P, Np);
+    // the part of the reciprocal system of the passive twists that works on the actuated one,
+    // scaled to unit work
+    const Vec6 t = A.row(actuated_col).transpose();
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> cw = Np.transpose() * t;
+    s.actuation_ok = s.rank_passive == s.rank_all - 1 && cw.squaredNorm() > 0;
+    s.W_O.col(0) = s.actuation_ok ? unscaled_wrench(Np * cw / cw.squaredNorm(), c, L) : Vec6::Zero();
+  } else {
+    s.rank_passive = s.rank_all;
+  }
+  for (Eigen::Index q = 0; q < Nc.cols(); ++q) s.W_O.col(s.n_act + q) = constraint_wrench(Nc.col(q), c, L);
+}
+
+/// The usual path: at most six twists, certainly independent. One Householder QR of the scaled
+/// twists, the actuated one last: M = Q R. Then Q's columns n.. are an orthonormal basis of the
+/// wrenches reciprocal to all twists (the constraint system) and with column n - 1 of the
+/// passive ones; the actuation wrench (the part of the reciprocal system of the passive twists
+/// that works on the actuated twist t, scaled to unit work: P t / |P t|^2 with P the projector
+/// on that system, as the general path computes it) is q_{n-1} / R(n-1, n-1), since
+/// P t = q_{n-1} q_{n-1}^T t = q_{n-1} R(n-1, n-1).
+/// Independence is certain when sigma_min(M) > 1e-6 sigma_max(M), 1000 times the rank
+/// tolerance, tested by sigma_min >= 1 / |R^-1|_F and sigma_max <= |R|_F; false (nothing
+/// written) when inconclusive: the general path decides.
+bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                     const Vec3& c, double L, WrenchBasis& s) {
+  const auto n = static_cast<int>(T.cols());
+  if (n == 0 || n > 6) return false;
+  Mat6 M;
+  for (int q = 0, r = 0; q < n; ++q)
+    if (q != actuated_col) M.col(r++) = scaled_twist(T.col(q), c, L);
+  if (actuated_col >= 0) M.col(n - 1) = scaled_twist(T.col(actuated_col), c, L);
+  // Householder reflections H_k = I - beta_k v_k v_k^T (v_k zero above row k)
+  Mat6 V = Mat6::Zero();
+  double beta[6];
+  for (int k = 0; k < n; ++k) {
+    double x2 = 0;
+    for (int i = k; i < 6; ++i) x2 += M(i, k) * M(i, k);
+    if (!(x2 > 0)) return false;
+    const double x0 = M(k, k), alpha = x0 >= 0 ? -std::sqrt(x2) : std::sqrt(x2);
+    for (int i = k; i < 6; ++i) V(i, k) = M(i, k);
+    V(k, k) = x0 - alpha;
+    const double v2 = x2 - x0 * x0 + V(k, k) * V(k, k);
+    beta[k] = 2.0 / v2;
+    M(k, k) = alpha;
+    for (int i = k + 1; i < 6; ++i) M(i, k) = 0;
+    for (int j = k + 1; j < n; ++j) {
+      double d = 0;
+      for (int i = k; i < 6; ++i) d += V(i, k) * M(i, j);
+      d *= beta[k];
+      for (int i = k; i < 6; ++i) M(i, j) -= d * V(i, k);
+    }
+  }
+  // the independence bound from R (n x n, upper): |R|_F^2 |R^-1|_F^2 < 1e12
+  double r2 = 0, ri2 = 0;
+  Mat6 Ri = Mat6::Zero();
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i <= j; ++i) r2 += M(i, j) * M(i, j);
+    // column j of R^-1 by back substitution
+    Ri(j, j) = 1.0 / M(j, j);
+    for (int i = j - 1; i >= 0; --i) {
+      double acc = 0;
+      for (int k = i + 1; k <= j; ++k) acc += M(i, k) * Ri(k, j);
+      Ri(i, j) = -acc / M(i, i);
+    }
+    for (int i = 0; i <= j; ++i) ri2 += Ri(i, j) * Ri(i, j);
+  }
+  if (!(1.0 > 1e-12 * r2 * ri2)) return false;
+  // Q = H_0 ... H_{n-1}: only its columns n - 1.. (n.. without an actuated joint) are needed
+  const int first = actuated_col >= 0 ? n - 1 : n;
+  Eigen::Matrix<double, 6, 6> Q = Mat6::Zero();
+  for (int j = first; j < 6; ++j) Q(j, j) = 1;
+  for (int k = n - 1; k >= 0; --k)
+    for (int j = first; j < 6; ++j) {
+      double d = 0;
+      for (int i = k; i < 6; ++i) d += V(i, k) * Q(i, j);
+      d *= beta[k];
+      for (int i = k; i < 6; ++i) Q(i, j) -= d * V(i, k);
+    }
+  s.rank_all = n;
+  s.n_act = actuated_col >= 0 ? 1 : 0;
+  s.rank_passive = n - s.n_act;
+  s.actuation_ok = true;
+  s.W_O.resize(6, s.n_act + 6 - n);
+  if (s.n_act) s.W_O.col(0) = unscaled_wrench(Q.col(n - 1) / M(n - 1, n - 1), c, L);
+  for (int q = n; q < 6; ++q) s.W_O.col(s.n_act + q - n) = constraint_wrench(Q.col(q), c, L);
+  return true;
+}
 }  // namespace
+
+void wrench_basis(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                  const Vec3& c, double L, WrenchBasis& s) {
+  if (!wrench_basis_qr(T, actuated_col, c, L, s)) wrench_basis_svd(T, actuated_col, c, L, s);
+}
 
 void limb_state(const Machine& m, int i, const double* v, const Vec3& c, double L, LimbState& s) {
   const Limb& limb = m.limbs[static_cast<std::size_t>(i)];
@@ -48,36 +167,7 @@ void limb_state(const Machine& m, int i, const double* v, const Vec3& c, double 
     k += freedoms(J.type);
   });
   if (!limb.joints.empty()) s.link_R[limb.joints.size() - 1] = last.R;
-  ScaledT A(n, 6), P(n > 0 && s.actuated_col >= 0 ? n - 1 : n, 6);
-  for (int q = 0, r = 0; q < n; ++q) {
-    A.row(q) = scaled_twist(s.T.col(q), c, L).transpose();
-    if (q != s.actuated_col) P.row(r++) = A.row(q);
-  }
-  spatial::ScrewSet Nc, Np;
-  s.rank_all = null_space(A, Nc);
-  s.n_act = s.actuated_col >= 0 ? 1 : 0;
-  s.W_O.resize(6, s.n_act + Nc.cols());
-  s.actuation_ok = true;
-  if (s.n_act) {
-    s.rank_passive = null_space(P, Np);
-    // the part of the reciprocal system of the passive twists that works on the actuated one,
-    // scaled to unit work
-    const Vec6 t = A.row(s.actuated_col).transpose();
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> cw = Np.transpose() * t;
-    s.actuation_ok = s.rank_passive == s.rank_all - 1 && cw.squaredNorm() > 0;
-    s.W_O.col(0) = s.actuation_ok ? unscaled_wrench(Np * cw / cw.squaredNorm(), c, L) : Vec6::Zero();
-  } else {
-    s.rank_passive = s.rank_all;
-  }
-  for (Eigen::Index q = 0; q < Nc.cols(); ++q) {
-    Vec6 W = unscaled_wrench(Nc.col(q), c, L);
-    // unit force, or unit couple when the force is a small part of it (in the scaled metric, where
-    // the column has unit norm): a threshold of 1e-3 bounds the blow-up of a nearly pure couple
-    // scaled as a force (a 1e-8 threshold made the limb compliance ill-conditioned, falsely
-    // singular, at isolated poses of the Exechon)
-    W /= Nc.col(q).head<3>().norm() > 1e-3 ? W.head<3>().norm() : W.tail<3>().norm();
-    s.W_O.col(s.n_act + q) = W;
-  }
+  wrench_basis(s.T, s.actuated_col, c, L, s);
 }
 
 }  // namespace pkm::mechanism

@@ -10,17 +10,21 @@
 
 namespace pkm::mechanism {
 
+/// The wrench system of a limb from its joint twists T about O (6 x n, the actuated one at
+/// column actuated_col, or -1): the rank tests are done about c (mm) with lengths scaled by L
+/// (mm). Constraint wrenches are scaled to unit force, or unit couple when they have no force.
+/// One fixed-size QR when the twists are certainly independent (at most six), two SVD null
+/// spaces otherwise. Allocation-free.
+void wrench_basis(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                  const Vec3& c, double L, WrenchBasis& out);
+
 /// One limb at one configuration.
-struct LimbState {
+struct LimbState : WrenchBasis {
   LimbTwists T;                                   ///< joint twists about O, 6 x freedoms
   std::array<JointFrame, kMaxLimbFreedoms> frames;  ///< per joint
   std::array<Mat3, kMaxLimbFreedoms> link_R;        ///< per joint: rotation from home of the link after it
   std::array<int, kMaxLimbFreedoms> col{};          ///< first freedom of each joint
   int actuated_col = -1;
-  spatial::ScrewSet W_O;  ///< [actuation wrench (unit work on the actuated twist); constraint wrenches]
-  int n_act = 0;          ///< 1 if W_O starts with an actuation wrench
-  int rank_all = 0, rank_passive = 0;
-  bool actuation_ok = true;  ///< false when the actuated twist lies in the span of the passive ones
 };
 
 /// The section's y of an oriented segment at the current configuration (B, not normalised):
