@@ -6,6 +6,7 @@
 #include "pkm/mechanism/sweep.hpp"
 
 #include <Eigen/Cholesky>
+#include <cmath>
 
 #include "pkm/beam/segment.hpp"
 #include "pkm/stiffness/fixed.hpp"
@@ -27,7 +28,30 @@ bool solved_here(const PoseData& d, const PoseData::Work& w) {
   return true;
 }
 
-/// K_O += W C^-1 W^T for one limb (lower triangle); the status (ok or singular).
+/// True when the eigenvalue span of K at o, scaled as stiffness::conditioning() scales it, is
+/// certainly within half the ill-conditioned threshold, so its eigenvalues need not be computed:
+/// with Ks = Ls Ls^T, lambda_max <= tr Ks and lambda_min >= 1 / |Ls^-1|_F^2 (a bound at most 36
+/// times the span). False when inconclusive (then the eigenvalues decide, as before).
+bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
+  const Mat6 Y = spatial::twist_transport(o, Vec3::Zero());
+  const Mat6 K = Y.transpose() * K_O * Y;
+  const double tt = K.block<3, 3>(0, 0).trace(), rr = K.block<3, 3>(3, 3).trace();
+  double Lk = tt > 0 && rr > 0 ? std::sqrt(rr / tt) : 1.0;
+  if (!(Lk > 0) || !std::isfinite(Lk)) Lk = 1.0;
+  Vec6 sc;
+  sc << 1, 1, 1, 1 / Lk, 1 / Lk, 1 / Lk;
+  Mat6 Ks = sc.asDiagonal() * (0.5 * (K + K.transpose())) * sc.asDiagonal();
+  const double trace = Ks.trace();
+  if (!stiffness::cholesky_in_place(Ks)) return false;
+  Mat6 Li = Mat6::Identity();
+  stiffness::lower_solve_in_place(Ks, Li);
+  double inv2 = 0;  // |Ls^-1|_F^2 (lower triangle)
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) inv2 += Li(i, j) * Li(i, j);
+  return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
+}
+
+/// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular).
 PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
                     const Mat3* link_R, const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T,
                     int actuated_col, const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
@@ -54,16 +78,28 @@ PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, c
     C += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
   }
   if (L.segments.empty() && !spring) return PoseStatus::singular;
-  const Eigen::LLT<Compliance> llt(C);
-  if (llt.info() != Eigen::Success) return PoseStatus::singular;
+  // C = L L^T (lower triangle of Lc), every pivot positive and above singular_tolerance C(j, j)
+  Compliance Lc = C;
   for (Eigen::Index j = 0; j < k; ++j) {
-    const double l = llt.matrixLLT()(j, j);
-    if (!(l * l > stiffness::singular_tolerance * C(j, j))) return PoseStatus::singular;
+    double dj = Lc(j, j);
+    for (Eigen::Index i = 0; i < j; ++i) dj -= Lc(j, i) * Lc(j, i);
+    if (!(dj > 0) || !(dj > stiffness::singular_tolerance * C(j, j))) return PoseStatus::singular;
+    const double l = std::sqrt(dj), inv = 1.0 / l;
+    Lc(j, j) = l;
+    for (Eigen::Index r = j + 1; r < k; ++r) {
+      double s = Lc(r, j);
+      for (Eigen::Index i = 0; i < j; ++i) s -= Lc(r, i) * Lc(j, i);
+      Lc(r, j) = s * inv;
+    }
   }
   // W C^-1 W^T = B^T B with L B = W^T
   Transposed B = wb.W_O.transpose();
-  llt.matrixL().solveInPlace(B);
-  K_O.noalias() += B.transpose() * B;
+  for (Eigen::Index r = 0; r < k; ++r) {
+    for (Eigen::Index i = 0; i < r; ++i) B.row(r) -= Lc(r, i) * B.row(i);
+    B.row(r) /= Lc(r, r);
+  }
+  for (int b = 0; b < 6; ++b)
+    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).dot(B.col(b));
   return PoseStatus::ok;
 }
 
@@ -96,14 +132,24 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
   }
   const Vec3 o = reference_point(m, d);
   const Vec6 W_O = spatial::transport_wrench(W_o, o, Vec3::Zero());
-  const PoseStatus s_vsi = stiffness::vsi_from_lower(K_O, W_O, kappa);
-  if (s_vsi != PoseStatus::ok) return s_vsi;
+  // kappa = 1 / (W_O^T K_O^-1 W_O) by the fixed-size Cholesky of the lower triangle, with the
+  // singularity test of evaluate() (stiffness::vsi_from_lower(), inlined to keep the factor)
+  Mat6 Lk = K_O;
+  if (!stiffness::cholesky_in_place(Lk)) return PoseStatus::singular;
+  for (int i = 0; i < 6; ++i)
+    if (!stiffness::pivot_ok(Lk, K_O, i)) return PoseStatus::singular;
+  Vec6 y = W_O;
+  stiffness::lower_solve_in_place(Lk, y);
+  kappa = 1.0 / y.squaredNorm();
   // ill-conditioned (the same test as the single pose): eigenvalue span at o, and the
   // deformation under W_o against the small-displacement range (kappa is kept)
+  for (int i = 5; i >= 0; --i) {  // D_O = L^-T y
+    for (int k = i + 1; k < 6; ++k) y(i) -= Lk(k, i) * y(k);
+    y(i) /= Lk(i, i);
+  }
+  const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * y;
   const Mat6 K = K_O.selfadjointView<Eigen::Lower>();
-  const Eigen::LLT<Mat6> llt(K);
-  const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * llt.solve(W_O);
-  return stiffness::conditioning_status(stiffness::conditioning(K, o).span, D_o, w.L);
+  return stiffness::conditioning_status(span_bound_ok(K, o) ? 1.0 : stiffness::conditioning(K, o).span, D_o, w.L);
 }
 
 }  // namespace pkm::mechanism
