@@ -75,10 +75,10 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
 /// Independence is certain when sigma_min(M) > 1e-6 sigma_max(M), 1000 times the rank
 /// tolerance, tested by sigma_min >= 1 / |R^-1|_F and sigma_max <= |R|_F; false (nothing
 /// written) when inconclusive: the general path decides.
+template <int n>
 bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
                      const Vec3& c, double L, WrenchBasis& s) {
-  const auto n = static_cast<int>(T.cols());
-  if (n == 0 || n > 6) return false;
+  // (n fixed: the loops unroll)
   Mat6 M;
   for (int q = 0, r = 0; q < n; ++q)
     if (q != actuated_col) M.col(r++) = scaled_twist(T.col(q), c, L);
@@ -143,7 +143,17 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
 
 void wrench_basis(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
                   const Vec3& c, double L, WrenchBasis& s) {
-  if (!wrench_basis_qr(T, actuated_col, c, L, s)) wrench_basis_svd(T, actuated_col, c, L, s);
+  bool done = false;
+  switch (T.cols()) {
+    case 1: done = wrench_basis_qr<1>(T, actuated_col, c, L, s); break;
+    case 2: done = wrench_basis_qr<2>(T, actuated_col, c, L, s); break;
+    case 3: done = wrench_basis_qr<3>(T, actuated_col, c, L, s); break;
+    case 4: done = wrench_basis_qr<4>(T, actuated_col, c, L, s); break;
+    case 5: done = wrench_basis_qr<5>(T, actuated_col, c, L, s); break;
+    case 6: done = wrench_basis_qr<6>(T, actuated_col, c, L, s); break;
+    default: break;  // none, or more than six: the general path
+  }
+  if (!done) wrench_basis_svd(T, actuated_col, c, L, s);
 }
 
 void limb_state(const Machine& m, int i, const double* v, const Vec3& c, double L, LimbState& s) {

@@ -38,6 +38,7 @@
 #include "pkm/mechanism/sweep.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/workspace/vsi_map.hpp"
+#include "support/allocation_counter.hpp"
 
 using namespace pkm;
 namespace mech = pkm::mechanism;
@@ -320,6 +321,30 @@ TEST_P(GenericGolden, MatchesTheValuesOfTheCodeBeforeTheSpeedUps) {
   std::printf("%d poses with a compliance, %d map points with kappa; worst deviation against the scale: kappa "
               "%.2e, C_o %.2e; plain relative: kappa %.2e, C_o(i, j) / sqrt(C_ii C_jj) %.2e; map kappa %.2e (plain %.2e)\n",
               n_ok, map_ok, worst_kappa, worst_C, plain_kappa, plain_C, worst_map, plain_map);
+}
+
+TEST_P(GenericGolden, MapRowAllocatesNothing) {
+  // closure warm-started along a row and the VSI, on every gallery machine, nothing allocated
+  // once the PoseData is sized (the first pose of the row sizes it)
+  const auto m = gallery(GetParam());
+  auto rs = poses(m);
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  int closed = 0;
+  long allocs = 0;
+  for (const auto& r : rs) {
+    if (r.kind != "row") continue;
+    double kappa = 0;
+    test::alloc::count = 0;
+    test::alloc::armed = true;
+    const PoseStatus s = mech::close_loops(m, r.task, d);
+    const PoseStatus sv = mech::vsi(m, d, wrench(), kappa);
+    test::alloc::armed = false;
+    allocs += test::alloc::count.load();
+    closed += s == PoseStatus::ok && sv == PoseStatus::ok ? 1 : 0;
+  }
+  EXPECT_EQ(allocs, 0);
+  EXPECT_GT(closed, 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(Gallery, GenericGolden, testing::ValuesIn(kGallery),
