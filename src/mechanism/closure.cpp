@@ -127,30 +127,32 @@ bool solve_step(Work& w) {
     const double c = std::sqrt(nl * w.F.col(k).squaredNorm());
     w.colscale(k) = c > 0 ? c : 1.0;
   }
+  // Js: the limbs' columns of J scaled to unit norm (in place of Jt, which linearise() rewrites)
   for (std::size_t i = 0; i < w.limbs.size(); ++i)
     for (int k = 0; k < w.limbs[i].freedoms; ++k) {
       const Eigen::Index col = w.limbs[i].offset + k;
       const double c = w.Jt.col(col).norm();
       w.colscale(nf + col) = c > 0 ? c : 1.0;
+      w.Jt.col(col) /= w.colscale(nf + col);
     }
+  for (Eigen::Index k = 0; k < nf; ++k) w.F.col(k) /= w.colscale(k);
   constexpr double mu = 1e-13;
   Vec6 e_sum = Vec6::Zero();
   for (std::size_t i = 0; i < w.limbs.size(); ++i) e_sum += w.e.segment<6>(static_cast<Eigen::Index>(6 * i));
   for (Eigen::Index b = 0; b < nf; ++b) {
-    for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) = nl * w.F.col(a).dot(w.F.col(b)) / (w.colscale(a) * w.colscale(b));
+    for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) = nl * w.F.col(a).dot(w.F.col(b));
     w.S(b, b) += mu;
-    w.g(b) = -w.F.col(b).dot(e_sum) / w.colscale(b);
+    w.g(b) = -w.F.col(b).dot(e_sum);
   }
   for (std::size_t i = 0; i < w.limbs.size(); ++i) {
     const auto r = static_cast<Eigen::Index>(6 * i);
     const Eigen::Index c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
-    const double* cs = w.colscale.data() + nf + c0;
     auto& Lm = w.Lb[i];
     for (Eigen::Index b = 0; b < k; ++b) {
       const auto Jb = w.Jt.col(c0 + b);
-      for (Eigen::Index a = b; a < k; ++a) Lm(a, b) = w.Jt.col(c0 + a).dot(Jb) / (cs[a] * cs[b]);
+      for (Eigen::Index a = b; a < k; ++a) Lm(a, b) = w.Jt.col(c0 + a).dot(Jb);
       Lm(b, b) += mu;
-      w.g(nf + c0 + b) = -Jb.dot(w.e.segment<6>(r)) / cs[b];
+      w.g(nf + c0 + b) = -Jb.dot(w.e.segment<6>(r));
     }
     if (!cholesky_lower(Lm)) return false;
     double* z = w.g.data() + nf + c0;
@@ -158,7 +160,7 @@ bool solve_step(Work& w) {
     if (nf == 0) continue;
     auto& X = w.Xb[i];
     for (Eigen::Index f = 0; f < nf; ++f)
-      for (Eigen::Index a = 0; a < k; ++a) X(a, f) = w.Jt.col(c0 + a).dot(w.F.col(f)) / (cs[a] * w.colscale(f));
+      for (Eigen::Index a = 0; a < k; ++a) X(a, f) = w.Jt.col(c0 + a).dot(w.F.col(f));
     for (Eigen::Index f = 0; f < nf; ++f) forward(Lm, X.col(f).data());
     for (Eigen::Index b = 0; b < nf; ++b) {
       for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) -= X.col(a).dot(X.col(b));

@@ -160,7 +160,8 @@ struct mechanism::PoseData::Work {
   Eigen::Matrix<double, 6, Eigen::Dynamic> T;  ///< current joint twists about O, 6 x n_theta
   /// The closure Jacobian by blocks: limb i's rows (6) against its own freedoms are the
   /// columns lay.offset.. of Jt (every other entry of those columns is zero); against the free
-  /// pose coordinates every limb has the same 6 x n_free block F.
+  /// pose coordinates every limb has the same 6 x n_free block F. (solve_step() scales both
+  /// in place to unit columns: they hold J only between linearise() and solve_step().)
   Eigen::Matrix<double, 6, Eigen::Dynamic> Jt;
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> F;
   Eigen::VectorXd e, g, dx, colscale;       ///< residual, gradient, step, column scales
