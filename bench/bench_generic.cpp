@@ -6,6 +6,7 @@
 //
 //   build/bin/bench_generic                       # everything (maps on all cores)
 //   build/bin/bench_generic --benchmark_filter=Pose   # per pose only (the summary table)
+//   build/bin/bench_generic --benchmark_filter=Pose --benchmark_repetitions=5   # medians in the table
 //   bash bench/compare_generic.sh build           # pkm vsi-map 401 x 401 end to end, both ways
 #include <benchmark/benchmark.h>
 
@@ -228,12 +229,16 @@ BENCHMARK(BM_Map401Generic)->Unit(benchmark::kMillisecond)->UseRealTime()->Itera
 class Collect : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.run_type == Run::RT_Iteration && r.time_unit == benchmark::kNanosecond) {
-        ns[r.benchmark_name()] = r.GetAdjustedCPUTime();
-        newton[r.benchmark_name()] = r.counters.count("newton_per_pose") ? double(r.counters.at("newton_per_pose")) : 0;
-        freedoms[r.benchmark_name()] = r.counters.count("freedoms") ? double(r.counters.at("freedoms")) : 0;
-      }
+    for (const auto& r : runs) {
+      // one run, or the median of --benchmark_repetitions
+      const bool one = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (!(one || median) || r.time_unit != benchmark::kNanosecond) continue;
+      const std::string name = r.run_name.str();
+      ns[name] = r.GetAdjustedCPUTime();
+      newton[name] = r.counters.count("newton_per_pose") ? double(r.counters.at("newton_per_pose")) : 0;
+      freedoms[name] = r.counters.count("freedoms") ? double(r.counters.at("freedoms")) : 0;
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::string, double> ns, newton, freedoms;
@@ -250,7 +255,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&rep);
   const auto kernel = rep.ns.find("BM_PoseKernel");
   if (kernel != rep.ns.end()) {
-    std::printf("\nPer pose along a map row, 1 thread; baseline the dedicated 2-UPR-PRU kernel (%.0f ns, 12 freedoms)\n",
+    std::printf("\nPer pose along a map row, 1 thread, CPU time; baseline the dedicated 2-UPR-PRU kernel (%.0f ns, 12 "
+                "freedoms)\n",
                 kernel->second);
     std::printf("%-12s %9s %6s %12s %12s %16s\n", "machine", "freedoms", "newton", "generic ns", "/ kernel",
                 "/ kernel / size");

@@ -23,8 +23,8 @@ using Work = PoseData::Work;
 /// and the per-limb residuals.
 double linearise(const Machine& m, PoseData& d, Work& w) {
   d.p = d.pose.head<3>();
-  d.R = platform_rotation(m, d.pose.tail<3>());
-  // spatial angular velocity of the platform per unit rate of each angle (intrinsic order)
+  // spatial angular velocity of the platform per unit rate of each angle (intrinsic order); the
+  // product is platform_rotation() (the same operations)
   Vec3 wa[3];
   Mat3 Racc = Mat3::Identity();
   for (int k = 0; k < 3; ++k) {
@@ -32,6 +32,7 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
     wa[k] = Racc * a;
     Racc = Racc * Eigen::AngleAxisd(d.pose(3 + k), a).toRotationMatrix();
   }
+  d.R = Racc;
   const double L = w.L;
   // the free coordinates' block, the same in every limb's rows
   w.F.setZero();
