@@ -134,9 +134,9 @@ bool solve_step(Work& w) {
       const Eigen::Index col = w.limbs[i].offset + k;
       const double c = w.Jt.col(col).norm();
       w.colscale(nf + col) = c > 0 ? c : 1.0;
-      w.Jt.col(col) /= w.colscale(nf + col);
+      w.Jt.col(col) *= 1.0 / w.colscale(nf + col);
     }
-  for (Eigen::Index k = 0; k < nf; ++k) w.F.col(k) /= w.colscale(k);
+  for (Eigen::Index k = 0; k < nf; ++k) w.F.col(k) *= 1.0 / w.colscale(k);
   constexpr double mu = 1e-13;
   Vec6 e_sum = Vec6::Zero();
   for (std::size_t i = 0; i < w.limbs.size(); ++i) e_sum += w.e.segment<6>(static_cast<Eigen::Index>(6 * i));

@@ -107,14 +107,16 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
   // the independence bound from R (n x n, upper): |R|_F^2 |R^-1|_F^2 < 1e12
   double r2 = 0, ri2 = 0;
   Mat6 Ri = Mat6::Zero();
+  double inv[6];
+  for (int j = 0; j < n; ++j) inv[j] = 1.0 / M(j, j);
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i <= j; ++i) r2 += M(i, j) * M(i, j);
     // column j of R^-1 by back substitution
-    Ri(j, j) = 1.0 / M(j, j);
+    Ri(j, j) = inv[j];
     for (int i = j - 1; i >= 0; --i) {
       double acc = 0;
       for (int k = i + 1; k <= j; ++k) acc += M(i, k) * Ri(k, j);
-      Ri(i, j) = -acc / M(i, i);
+      Ri(i, j) = -acc * inv[i];
     }
     for (int i = 0; i <= j; ++i) ri2 += Ri(i, j) * Ri(i, j);
   }
