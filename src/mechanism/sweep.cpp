@@ -1,8 +1,12 @@
 // The VSI of a closed pose without allocation: per limb the fixed-size wrench basis, the
 // strain-energy compliance of its segments plus the actuator spring, K_O += W C^-1 W^T.
+// After close_loops() the joint frames, twists and wrench bases of the converged configuration
+// are in PoseData::Work (one limb walk and one QR per limb for the closure's rank test and the
+// VSI); a configuration set otherwise is walked again here.
 #include "pkm/mechanism/sweep.hpp"
 
 #include <Eigen/Cholesky>
+#include <cmath>
 
 #include "pkm/beam/segment.hpp"
 #include "pkm/stiffness/fixed.hpp"
@@ -10,61 +14,142 @@
 
 namespace pkm::mechanism {
 
+namespace {
+
+/// True when the joint data in `w` (close_loops(), converged) belong to the configuration of d.
+bool solved_here(const PoseData& d, const PoseData::Work& w) {
+  if (!w.solved || !(w.solved_pose == d.pose) || !(w.solved_p == d.p) || !(w.solved_R == d.R)) return false;
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
+    const double* t = w.theta.data() + w.limbs[i].offset;
+    const auto& q = d.q[i];
+    for (std::size_t k = 0; k < q.size(); ++k)
+      if (!(q[k] == t[k])) return false;
+  }
+  return true;
+}
+
+/// True when the eigenvalue span of K at o, scaled as stiffness::conditioning() scales it, is
+/// certainly within half the ill-conditioned threshold, so its eigenvalues need not be computed:
+/// with Ks = Ls Ls^T, lambda_max <= tr Ks and lambda_min >= 1 / |Ls^-1|_F^2 (a bound at most 36
+/// times the span). False when inconclusive (then the eigenvalues decide, as before).
+bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
+  const Mat6 Y = spatial::twist_transport(o, Vec3::Zero());
+  const Mat6 K = Y.transpose() * K_O * Y;
+  const double tt = K.block<3, 3>(0, 0).trace(), rr = K.block<3, 3>(3, 3).trace();
+  double Lk = tt > 0 && rr > 0 ? std::sqrt(rr / tt) : 1.0;
+  if (!(Lk > 0) || !std::isfinite(Lk)) Lk = 1.0;
+  Vec6 sc;
+  sc << 1, 1, 1, 1 / Lk, 1 / Lk, 1 / Lk;
+  Mat6 Ks = sc.asDiagonal() * (0.5 * (K + K.transpose())) * sc.asDiagonal();
+  const double trace = Ks.trace();
+  if (!stiffness::cholesky_in_place(Ks)) return false;
+  Mat6 Li = Mat6::Identity();
+  stiffness::lower_solve_in_place(Ks, Li);
+  double inv2 = 0;  // |Ls^-1|_F^2 (lower triangle)
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) inv2 += Li(i, j) * Li(i, j);
+  return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
+}
+
+/// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular).
+PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
+                    const Mat3* link_R, const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T,
+                    int actuated_col, const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
+  using Compliance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using Transposed = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+  const auto k = wb.W_O.cols();
+  if (k == 0) return PoseStatus::ok;
+  Compliance C = Compliance::Zero(k, k);
+  for (const auto& sg : L.segments) {
+    beam::Segment b;
+    b.p0 = sg.from.joint >= 0 ? frames[sg.from.joint].point : Vec3(d.p + d.R * sg.from.platform_point);
+    b.p1 = sg.to.joint >= 0 ? frames[sg.to.joint].point : Vec3(d.p + d.R * sg.to.platform_point);
+    const double len = b.length();
+    if (!(len > 1e-9 * w.L)) return PoseStatus::singular;
+    // the section's y turned with its link; any normal for an axisymmetric section
+    b.x_hint = sg.oriented() ? (sg.from.joint >= 0 ? Vec3(link_R[sg.from.joint] * sg.y) : Vec3(R_platform * sg.y))
+                             : Vec3((b.p1 - b.p0).unitOrthogonal());
+    const auto G = beam::cantilever_compliance(len, beam::section_compliance(sg.section, sg.material));
+    C += beam::segment_compliance(b.p0, b.local_frame(), G, wb.W_O);
+  }
+  const bool spring = L.actuated >= 0 && L.joints[static_cast<std::size_t>(L.actuated)].stiffness > 0;
+  if (spring) {
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> a = wb.W_O.transpose() * T.col(actuated_col);
+    C += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
+  }
+  if (L.segments.empty() && !spring) return PoseStatus::singular;
+  // C = L L^T (lower triangle of Lc), every pivot positive and above singular_tolerance C(j, j)
+  Compliance Lc = C;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double dj = Lc(j, j);
+    for (Eigen::Index i = 0; i < j; ++i) dj -= Lc(j, i) * Lc(j, i);
+    if (!(dj > 0) || !(dj > stiffness::singular_tolerance * C(j, j))) return PoseStatus::singular;
+    const double l = std::sqrt(dj), inv = 1.0 / l;
+    Lc(j, j) = l;
+    for (Eigen::Index r = j + 1; r < k; ++r) {
+      double s = Lc(r, j);
+      for (Eigen::Index i = 0; i < j; ++i) s -= Lc(r, i) * Lc(j, i);
+      Lc(r, j) = s * inv;
+    }
+  }
+  // W C^-1 W^T = B^T B with L B = W^T
+  Transposed B = wb.W_O.transpose();
+  for (Eigen::Index r = 0; r < k; ++r) {
+    for (Eigen::Index i = 0; i < r; ++i) B.row(r) -= Lc(r, i) * B.row(i);
+    B.row(r) /= Lc(r, r);
+  }
+  for (int b = 0; b < 6; ++b)
+    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).dot(B.col(b));
+  return PoseStatus::ok;
+}
+
+}  // namespace
+
 PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
   if (d.status != PoseStatus::ok || !d.work) return d.status;
   const PoseData::Work& w = *d.work;
-  using Compliance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using Transposed = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
   Mat6 K_O = Mat6::Zero();
   const Mat3 R_platform = d.R * w.R_home.transpose();
-  LimbState s;
-  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
-    const Limb& L = m.limbs[i];
-    limb_state(m, static_cast<int>(i), d.q[i].data(), d.p, w.L, s);
-    if (s.rank_all != w.limbs[i].rank_all || !s.actuation_ok) return PoseStatus::singular;
-    const auto k = s.W_O.cols();
-    if (k == 0) continue;
-    Compliance C = Compliance::Zero(k, k);
-    for (const auto& sg : L.segments) {
-      beam::Segment b;
-      b.p0 = sg.from.joint >= 0 ? s.frames[static_cast<std::size_t>(sg.from.joint)].point
-                                : Vec3(d.p + d.R * sg.from.platform_point);
-      b.p1 = sg.to.joint >= 0 ? s.frames[static_cast<std::size_t>(sg.to.joint)].point
-                              : Vec3(d.p + d.R * sg.to.platform_point);
-      const double len = b.length();
-      if (!(len > 1e-9 * w.L)) return PoseStatus::singular;
-      // the section's y turned with its link; any normal for an axisymmetric section
-      b.x_hint = sg.oriented() ? section_y(sg, s, R_platform) : Vec3((b.p1 - b.p0).unitOrthogonal());
-      const auto G = beam::cantilever_compliance(len, beam::section_compliance(sg.section, sg.material));
-      C += beam::segment_compliance(b.p0, b.local_frame(), G, s.W_O);
+  if (solved_here(d, w)) {
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+      const LimbLayout& lay = w.limbs[i];
+      const WrenchBasis& wb = w.wrenches[i];
+      if (wb.rank_all != lay.rank_all || !wb.actuation_ok) return PoseStatus::singular;
+      const auto jo = static_cast<std::size_t>(lay.joint_offset);
+      const PoseStatus s = add_limb(m.limbs[i], d, w, &w.frames[jo], &w.link_R[jo],
+                                    w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, wb, R_platform, K_O);
+      if (s != PoseStatus::ok) return s;
     }
-    const bool spring = L.actuated >= 0 && L.joints[static_cast<std::size_t>(L.actuated)].stiffness > 0;
-    if (spring) {
-      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> a = s.W_O.transpose() * s.T.col(s.actuated_col);
-      C += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
+  } else {
+    LimbState s;
+    for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+      limb_state(m, static_cast<int>(i), d.q[i].data(), d.p, w.L, s);
+      if (s.rank_all != w.limbs[i].rank_all || !s.actuation_ok) return PoseStatus::singular;
+      const PoseStatus st =
+          add_limb(m.limbs[i], d, w, s.frames.data(), s.link_R.data(), s.T, s.actuated_col, s, R_platform, K_O);
+      if (st != PoseStatus::ok) return st;
     }
-    if (L.segments.empty() && !spring) return PoseStatus::singular;
-    const Eigen::LLT<Compliance> llt(C);
-    if (llt.info() != Eigen::Success) return PoseStatus::singular;
-    for (Eigen::Index j = 0; j < k; ++j) {
-      const double l = llt.matrixLLT()(j, j);
-      if (!(l * l > stiffness::singular_tolerance * C(j, j))) return PoseStatus::singular;
-    }
-    // W C^-1 W^T = B^T B with L B = W^T
-    Transposed B = s.W_O.transpose();
-    llt.matrixL().solveInPlace(B);
-    K_O.noalias() += B.transpose() * B;
   }
   const Vec3 o = reference_point(m, d);
   const Vec6 W_O = spatial::transport_wrench(W_o, o, Vec3::Zero());
-  const PoseStatus s_vsi = stiffness::vsi_from_lower(K_O, W_O, kappa);
-  if (s_vsi != PoseStatus::ok) return s_vsi;
+  // kappa = 1 / (W_O^T K_O^-1 W_O) by the fixed-size Cholesky of the lower triangle, with the
+  // singularity test of evaluate() (stiffness::vsi_from_lower(), inlined to keep the factor)
+  Mat6 Lk = K_O;
+  if (!stiffness::cholesky_in_place(Lk)) return PoseStatus::singular;
+  for (int i = 0; i < 6; ++i)
+    if (!stiffness::pivot_ok(Lk, K_O, i)) return PoseStatus::singular;
+  Vec6 y = W_O;
+  stiffness::lower_solve_in_place(Lk, y);
+  kappa = 1.0 / y.squaredNorm();
   // ill-conditioned (the same test as the single pose): eigenvalue span at o, and the
   // deformation under W_o against the small-displacement range (kappa is kept)
+  for (int i = 5; i >= 0; --i) {  // D_O = L^-T y
+    for (int k = i + 1; k < 6; ++k) y(i) -= Lk(k, i) * y(k);
+    y(i) /= Lk(i, i);
+  }
+  const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * y;
   const Mat6 K = K_O.selfadjointView<Eigen::Lower>();
-  const Eigen::LLT<Mat6> llt(K);
-  const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * llt.solve(W_O);
-  return stiffness::conditioning_status(stiffness::conditioning(K, o).span, D_o, w.L);
+  return stiffness::conditioning_status(span_bound_ok(K, o) ? 1.0 : stiffness::conditioning(K, o).span, D_o, w.L);
 }
 
 }  // namespace pkm::mechanism
