@@ -143,36 +143,51 @@ std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapReques
     VsiMapSummary s;
     s.layer = layer_file;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    s.ok = map.count(PoseStatus::ok);
-    s.unreachable = map.count(PoseStatus::unreachable);
-    s.singular = map.count(PoseStatus::singular);
-    s.ill_conditioned = map.count(PoseStatus::ill_conditioned);
-    s.limit = map.count(PoseStatus::limit);
+    // one pass: the counts per status and the extremes over the ok poses
+    std::size_t counts[5] = {0, 0, 0, 0, 0}, at_max = 0;
     s.vsi_min = INFINITY;
     s.vsi_max = -INFINITY;
-    for (std::size_t k = 0; k < map.size(); ++k)
+    for (std::size_t k = 0; k < map.size(); ++k) {
+      const auto c = static_cast<std::size_t>(map.status[k]);
+      ++counts[c < 5 ? c : 1];
       if (map.status[k] == PoseStatus::ok) {
         s.vsi_min = std::min(s.vsi_min, map.value[k]);
         if (map.value[k] > s.vsi_max) {
           s.vsi_max = map.value[k];
-          s.outer_at_max = map.outer[k / map.inner.size()] / sx;
-          s.inner_at_max = map.inner[k % map.inner.size()] / sy;
+          at_max = k;
         }
       }
+    }
+    s.ok = counts[0];
+    s.unreachable = counts[1];
+    s.singular = counts[2];
+    s.ill_conditioned = counts[3];
+    s.limit = counts[4];
+    if (s.ok > 0) {
+      s.outer_at_max = map.outer[at_max / map.inner.size()] / sx;
+      s.inner_at_max = map.inner[at_max % map.inner.size()] / sy;
+    }
     if (s.ok == 0) s.vsi_min = s.vsi_max = std::nan("");
     io::GridData layer_grid;
     if (!req.volume && req.formats.csv) {
       layer_grid.axes = {axis(m, req.outer, req.outer_values), axis(m, req.inner, req.inner_values)};
       layer_grid.fields.push_back(vsi_field());
-      layer_grid.fields[0].values = map.value;
+      std::swap(layer_grid.fields[0].values, map.value);  // lent to the CSV writer, no copy
       layer_grid.status.reserve(map.status.size());
       for (auto c : map.status) layer_grid.status.push_back(static_cast<std::uint8_t>(c));
       s.csv = base + ".csv";
       io::write_grid_csv(out.path(s.csv), layer_grid);
+      std::swap(layer_grid.fields[0].values, map.value);
     }
     if (whole) {
       auto& v = grid.fields[0].values;
-      v.insert(v.end(), map.value.begin(), map.value.end());
+      if (nl == 1 && !req.figures && !maps_out) {
+        v = std::move(map.value);  // nothing else needs the map's values
+        map.value.clear();
+      } else {
+        v.insert(v.end(), map.value.begin(), map.value.end());
+      }
+      grid.status.reserve(grid.status.size() + map.status.size());
       for (auto c : map.status) grid.status.push_back(static_cast<std::uint8_t>(c));
     }
     const bool draw = req.figures && (!req.volume || std::find(drawn.begin(), drawn.end(), il) != drawn.end());

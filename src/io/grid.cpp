@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <memory>
 #include <set>
 
 #include "pkm/core/error.hpp"
@@ -80,73 +81,116 @@ void append_shortest(std::string& out, double v) {
   out.append(buf, put(buf, v));
 }
 
-std::vector<std::string> grid_csv_blocks(const GridData& g) {
-  g.check();
+namespace {
+
+/// What every CSV row of a grid needs, formatted once: the header, each coordinate's text with
+/// its comma, and a bound on the bytes of a row.
+struct CsvLayout {
   std::string head;
-  for (const auto& a : g.axes) head += fmt::format("{}_{},", a.name, a.unit);
-  for (const auto& f : g.fields) head += f.name + ",";
-  head += "status\n";
-  // the coordinates repeat: format each once, with its comma
-  std::vector<std::vector<std::string>> coord(g.axes.size());
-  for (std::size_t k = 0; k < g.axes.size(); ++k)
+  std::vector<std::vector<std::string>> coord;
+  std::size_t row_bytes = 0;
+};
+
+CsvLayout csv_layout(const GridData& g) {
+  CsvLayout L;
+  for (const auto& a : g.axes) L.head += fmt::format("{}_{},", a.name, a.unit);
+  for (const auto& f : g.fields) L.head += f.name + ",";
+  L.head += "status\n";
+  L.coord.resize(g.axes.size());
+  for (std::size_t k = 0; k < g.axes.size(); ++k) {
+    std::size_t longest = 0;
     for (double v : g.axes[k].values) {
       std::string s;
       append_shortest(s, v);
       s += ',';
-      coord[k].push_back(std::move(s));
+      longest = std::max(longest, s.size());
+      L.coord[k].push_back(std::move(s));
     }
+    L.row_bytes += longest;
+  }
+  L.row_bytes += g.fields.size() * 25 + 17;  // a double is at most 24 characters; "ill-conditioned\n"
+  return L;
+}
+
+/// Rows k0..k1-1 of `g` into `p` (room for (k1 - k0) * row_bytes); returns the end.
+char* csv_rows(const GridData& g, const CsvLayout& L, std::size_t k0, std::size_t k1, char* p) {
   static const char* const kStatus[] = {"ok\n", "unreachable\n", "singular\n", "ill-conditioned\n", "limit\n"};
-  const std::size_t n = g.size(), nf = g.fields.size();
+  static const std::size_t kLen[] = {3, 12, 9, 16, 6};
+  const std::size_t na = g.axes.size(), nf = g.fields.size();
   const std::size_t last = g.axes.back().values.size();
-  const std::size_t mid = g.axes.size() >= 2 ? g.axes[g.axes.size() - 2].values.size() : 1;
-  constexpr std::size_t kBlock = 4096;
-  const std::size_t nb = (n + kBlock - 1) / kBlock;
-  std::vector<std::string> blocks(nb + 1);
-  blocks[0] = std::move(head);
-  const long nbl = static_cast<long>(nb);
-  std::size_t row_bytes = 8;
-  for (const auto& c : coord) row_bytes += c.empty() ? 0 : c.front().size() + 8;
-  row_bytes += nf * 25 + 16;
-#pragma omp parallel for schedule(dynamic, 4)
-  for (long b = 0; b < nbl; ++b) {
-    const std::size_t k0 = static_cast<std::size_t>(b) * kBlock, k1 = std::min(n, k0 + kBlock);
-    std::string& s = blocks[static_cast<std::size_t>(b) + 1];
-    s.resize((k1 - k0) * row_bytes + 64);
-    char* p = s.data();
-    for (std::size_t k = k0; k < k1; ++k) {
-      // coordinates of point k (C order, the last axis fastest)
-      std::size_t idx[3] = {0, 0, 0};
-      const std::size_t na = g.axes.size();
-      idx[na - 1] = k % last;
-      if (na >= 2) idx[na - 2] = (k / last) % mid;
-      if (na == 3) idx[0] = k / (last * mid);
-      for (std::size_t a = 0; a < na; ++a) {
-        const std::string& c = coord[a][idx[a]];
-        std::memcpy(p, c.data(), c.size());
-        p += c.size();
-      }
-      for (std::size_t f = 0; f < nf; ++f) {
-        p = put(p, g.fields[f].values[k]);
-        *p++ = ',';
-      }
-      const std::uint8_t st = g.status[k];
-      const char* t = st < 5 ? kStatus[st] : "unknown\n";
-      const std::size_t tl = std::strlen(t);
-      std::memcpy(p, t, tl);
-      p += tl;
+  const std::size_t mid = na >= 2 ? g.axes[na - 2].values.size() : 1;
+  for (std::size_t k = k0; k < k1; ++k) {
+    // coordinates of point k (C order, the last axis fastest)
+    std::size_t idx[3] = {0, 0, 0};
+    idx[na - 1] = k % last;
+    if (na >= 2) idx[na - 2] = (k / last) % mid;
+    if (na == 3) idx[0] = k / (last * mid);
+    for (std::size_t a = 0; a < na; ++a) {
+      const std::string& c = L.coord[a][idx[a]];
+      std::memcpy(p, c.data(), c.size());
+      p += c.size();
     }
-    s.resize(static_cast<std::size_t>(p - s.data()));
+    for (std::size_t f = 0; f < nf; ++f) {
+      p = put(p, g.fields[f].values[k]);
+      *p++ = ',';
+    }
+    const std::uint8_t st = g.status[k];
+    if (st < 5) {
+      std::memcpy(p, kStatus[st], kLen[st]);
+      p += kLen[st];
+    } else {
+      std::memcpy(p, "unknown\n", 8);
+      p += 8;
+    }
+  }
+  return p;
+}
+
+constexpr std::size_t kCsvBlock = 4096;  // rows formatted by one thread at a time
+
+}  // namespace
+
+std::vector<std::string> grid_csv_blocks(const GridData& g) {
+  g.check();
+  const CsvLayout L = csv_layout(g);
+  const std::size_t n = g.size(), nb = (n + kCsvBlock - 1) / kCsvBlock;
+  std::vector<std::string> blocks(nb + 1);
+  blocks[0] = L.head;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (long b = 0; b < static_cast<long>(nb); ++b) {
+    const std::size_t k0 = static_cast<std::size_t>(b) * kCsvBlock, k1 = std::min(n, k0 + kCsvBlock);
+    std::string& s = blocks[static_cast<std::size_t>(b) + 1];
+    s.resize((k1 - k0) * L.row_bytes);
+    s.resize(static_cast<std::size_t>(csv_rows(g, L, k0, k1, s.data()) - s.data()));
   }
   return blocks;
 }
 
 void write_grid_csv(const std::filesystem::path& path, const GridData& g) {
-  const auto blocks = grid_csv_blocks(g);
-  std::ofstream f(path, std::ios::binary);
+  g.check();
+  const CsvLayout L = csv_layout(g);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw InvalidInput(fmt::format("cannot write {}: check the folder exists and is writable", path.string()));
-  for (const auto& b : blocks) f.write(b.data(), static_cast<std::streamsize>(b.size()));
-  f.close();
-  if (!f) throw InvalidInput(fmt::format("cannot write {} (disk full?)", path.string()));
+  bool ok = std::fwrite(L.head.data(), 1, L.head.size(), f) == L.head.size();
+  // batches of blocks formatted in parallel into buffers reused for the whole file (no fresh
+  // memory per block), then written in order
+  const std::size_t n = g.size(), nb = (n + kCsvBlock - 1) / kCsvBlock;
+  const std::size_t slots = std::min<std::size_t>(nb, 8);
+  const std::size_t cap = kCsvBlock * L.row_bytes;
+  std::unique_ptr<char[]> buf(new char[slots * cap]);
+  std::vector<std::size_t> len(slots);
+  for (std::size_t b0 = 0; b0 < nb && ok; b0 += slots) {
+    const std::size_t nbatch = std::min(slots, nb - b0);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long s = 0; s < static_cast<long>(nbatch); ++s) {
+      const std::size_t k0 = (b0 + static_cast<std::size_t>(s)) * kCsvBlock, k1 = std::min(n, k0 + kCsvBlock);
+      char* start = buf.get() + static_cast<std::size_t>(s) * cap;
+      len[static_cast<std::size_t>(s)] = static_cast<std::size_t>(csv_rows(g, L, k0, k1, start) - start);
+    }
+    for (std::size_t s = 0; s < nbatch && ok; ++s) ok = std::fwrite(buf.get() + s * cap, 1, len[s], f) == len[s];
+  }
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) throw InvalidInput(fmt::format("cannot write {} (disk full?)", path.string()));
 }
 
 namespace {
@@ -157,13 +201,6 @@ std::vector<std::size_t> shape_of(const GridData& g) {
   return s;
 }
 
-void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw InvalidInput(fmt::format("cannot write {}: check the folder exists and is writable", path.string()));
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  f.close();
-  if (!f) throw InvalidInput(fmt::format("cannot write {} (disk full?)", path.string()));
-}
 
 }  // namespace
 
@@ -171,11 +208,9 @@ void write_grid_npy(const std::filesystem::path& dir, const GridData& g, const s
                     const std::string& suffix) {
   g.check();
   const auto shape = shape_of(g);
-  for (const auto& a : g.axes)
-    write_bytes(dir / (a.name + ".npy"), npy_bytes(a.values.data(), a.values.size(), {a.values.size()}));
-  for (const auto& f : g.fields)
-    write_bytes(dir / (f.name + suffix + ".npy"), npy_bytes(f.values.data(), f.values.size(), shape));
-  write_bytes(dir / (status_name + suffix + ".npy"), npy_bytes(g.status.data(), g.status.size(), shape));
+  for (const auto& a : g.axes) write_npy(dir / (a.name + ".npy"), a.values.data(), a.values.size(), {a.values.size()});
+  for (const auto& f : g.fields) write_npy(dir / (f.name + suffix + ".npy"), f.values.data(), f.values.size(), shape);
+  write_npy(dir / (status_name + suffix + ".npy"), g.status.data(), g.status.size(), shape);
 }
 
 void write_grid_hdf5(const std::filesystem::path& path, const GridData& g) {

@@ -10,11 +10,11 @@ N=1000000
 if ldd "$PKM" 2>/dev/null | grep -q 'lib[at]san'; then N=100000; fi
 # Peak RSS bound, kB. Measured 2026-12-15 (docs/bounded-resources.md): 46.5 MB for 10^5 rows,
 # 46.8 MB for 10^6 and 10^7 (8.4 MB of it for 3 rows: the chunk costs ~38 MB); before streaming
-# 10^6 rows took 491 MB. Since HDF5 output (2026-12-21) the program maps libhdf5 and what it
-# links (libcurl, libssl, libcrypto): 15.9 MB for 3 rows, 55.7 MB for 10^6. The bound is 20 %
-# above: 16 B kept per row would already exceed it.
+# 10^6 rows took 491 MB. With HDF5 output (2026-12-21, libhdf5 linked statically): 9.8 MB for 3
+# rows, 50.2 MB for 10^6 (the output rows now kept as doubles per chunk). The bound is 20 % above
+# the 10^6 figure: 16 B kept per row would already exceed it.
 # Not checked in a sanitizer build (its shadow memory is not pkm's).
-BOUND_KB=67000
+BOUND_KB=60000
 [ -x /usr/bin/time ] || { echo "FAIL: /usr/bin/time is needed (Debian package 'time')"; exit 1; }
 
 awk -v n=$N -f "$SRC/tests/cli/gen_states.awk" > "$TMP/s.csv"

@@ -3,6 +3,7 @@
 /// without a library, little-endian: numpy.load reads it (https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html).
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,5 +13,10 @@ namespace pkm::io {
 std::string npy_bytes(const double* data, std::size_t n, const std::vector<std::size_t>& shape);
 /// The same for unsigned bytes (`|u1`).
 std::string npy_bytes(const std::uint8_t* data, std::size_t n, const std::vector<std::size_t>& shape);
+
+/// Writes such a file straight from memory (no copy of the data). Throws InvalidInput.
+void write_npy(const std::filesystem::path& path, const double* data, std::size_t n, const std::vector<std::size_t>& shape);
+void write_npy(const std::filesystem::path& path, const std::uint8_t* data, std::size_t n,
+               const std::vector<std::size_t>& shape);
 
 }  // namespace pkm::io
