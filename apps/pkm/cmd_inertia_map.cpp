@@ -42,6 +42,7 @@ struct Cell {
 };
 
 void run(const Options& o) {
+  require_folder_name(o.out);
   MachineArgs margs = o.machine;
   const auto r = resolve_machine(margs);
   const mech::Machine& m = r.machine;
@@ -199,6 +200,8 @@ void run(const Options& o) {
   g.attributes = {{"machine", m.name},
                   {"machine_source", r.origin},
                   {"pose", fixed.empty() ? "(none fixed)" : fixed.substr(2)},
+                  {"quantity", "dynamic coupling of M(x) (1), its extreme eigenvalues (kg), the inertia each drive "
+                               "feels (kg or kg*m^2), at rest"},
                   {"software", "pkm " PKM_VERSION}};
   io::write_grid(out.folder(), g, formats, "inertia", "inertia");
 
@@ -232,6 +235,10 @@ void run(const Options& o) {
     st.value_label = angular ? "inertia felt by the drive (kg m^2)" : "mass felt by the drive (kg)";
     plot::heatmaps(out.path("drive_inertia.png").string(), panels, st);
   }
+  std::vector<std::string> ours = {"inertia.csv", "inertia.h5", "coupling.png", "drive_inertia.png", "coupling.npy",
+                                   "M_min_kg.npy", "M_max_kg.npy", "status.npy", "*_inertia_kg.npy", "*_inertia_kg_m2.npy"};
+  for (const auto& t : m.task) ours.push_back(t.name + ".npy");
+  remove_stale_outputs(o.out, out.folder(), ours);
   out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("inertia map of {} ({}) over {} x {}, {} x {} poses{}:\n", m.name, r.origin, m.task[ia].name, m.task[ib].name,

@@ -128,6 +128,7 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
     if (!p.series.empty()) panels.push_back(std::move(p));
   }
   plot::line_figure(dir.path("efforts.png"), panels);
+  remove_stale_outputs(o.out, dir.folder(), {"trajectory.csv", "trajectory.npy", "trajectory.h5"});
   dir.commit();
   fmt::print("machining case {} on {} ({}): {} samples, {:.2f} s, tool direction {}\n", mc.name, m.name, r.origin,
              samples.size(), samples.back().path.t, o.tip_only ? "free (tip only)" : "followed");
@@ -141,6 +142,7 @@ void run_any(const Options& o, const machines::Resolved& r, const machining::Mac
 
 void run(const Options& o) {
   (void)io::table_format(o.format, "");  // a bad --format is refused before anything is computed
+  require_folder_name(o.out);
   machining::MachiningCase mc = machining::named_case(o.case_name);
   mc.force.ripple = o.ripple;
   mc.force.teeth = o.teeth;
@@ -154,6 +156,7 @@ void run(const Options& o) {
   const io::TableFormat format = io::table_format(o.format, "");
   const MachiningRun r = run_machining(resolved.machine, o.machine.machine, mc, true);
   stage_machining_outputs(dir, "", r, format);
+  remove_stale_outputs(o.out, dir.folder(), {"trajectory.csv", "trajectory.npy", "trajectory.h5"});
   dir.commit();
   const auto& s = r.summary;
   fmt::print("machining case {} on {}: {} samples, {:.2f} s\n", mc.name, o.machine.machine, s.samples, s.duration);

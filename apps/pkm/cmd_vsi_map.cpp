@@ -29,6 +29,7 @@ struct Options {
 };
 
 void run(const Options& o) {
+  require_folder_name(o.out);
   const bool legacy = !o.z_list.empty() || !o.beta.empty() || !o.gamma.empty();
   if (legacy && !o.grid.empty()) throw InvalidInput("give either --grid (twice) or the 2-UPR-PRU's --beta/--gamma/--z, not both");
   MachineArgs margs = o.machine;
@@ -115,6 +116,9 @@ void run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto summaries = write_vsi_maps(out, req);
   throw_if_interrupted();
+  std::vector<std::string> ours = {"vsi*.csv", "vsi*.png", "vsi*.npy", "status*.npy", "vsi*.h5"};
+  for (const auto& t : m.task) ours.push_back(t.name + ".npy");
+  remove_stale_outputs(o.out, out.folder(), ours);
   out.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& X = m.task[static_cast<std::size_t>(req.outer)];

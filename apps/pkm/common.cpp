@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -88,6 +90,47 @@ double require_finite(const std::string& flag, double v) {
 }
 
 bool stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
+
+void require_folder_name(const std::string& out) {
+  std::string ext = std::filesystem::path(out).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* e : {".csv", ".npy", ".h5", ".hdf5", ".png", ".json"})
+    if (ext == e)
+      throw InvalidInput(fmt::format("--out {}: give a folder (the command writes several files into it), not a "
+                                     "{} file name",
+                                     out, ext));
+}
+
+namespace {
+bool glob_match(const char* p, const char* s) {
+  if (*p == 0) return *s == 0;
+  if (*p == '*') return glob_match(p + 1, s) || (*s != 0 && glob_match(p, s + 1));
+  return *s == *p && glob_match(p + 1, s + 1);
+}
+}  // namespace
+
+void remove_stale_outputs(const std::filesystem::path& final_dir, const std::filesystem::path& staged,
+                          const std::vector<std::string>& patterns) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(final_dir, ec)) return;
+  std::vector<std::string> removed;
+  for (const auto& e : fs::directory_iterator(final_dir, ec)) {
+    if (!e.is_regular_file(ec)) continue;
+    const std::string name = e.path().filename().string();
+    if (fs::exists(staged / name, ec)) continue;  // written again: replaced by the commit
+    bool ours = false;
+    for (const auto& p : patterns) ours = ours || glob_match(p.c_str(), name.c_str());
+    if (ours && fs::remove(e.path(), ec)) removed.push_back(name);
+  }
+  if (removed.empty()) return;
+  std::sort(removed.begin(), removed.end());
+  std::string list;
+  for (std::size_t k = 0; k < removed.size() && k < 6; ++k) list += (k ? ", " : "") + removed[k];
+  if (removed.size() > 6) list += fmt::format(" and {} more", removed.size() - 6);
+  fmt::print(stderr, "pkm: note: removed {} file{} of an earlier run from {} (not written by this one): {}\n",
+             removed.size(), removed.size() == 1 ? "" : "s", final_dir.string(), list);
+}
 
 void print_matrix(const char* title, const Mat6& M) {
   fmt::print("{}\n", title);

@@ -1,6 +1,7 @@
 #pragma once
 // Parsing and validation of CLI values shared by subcommands. Every function throws
 // pkm::InvalidInput with a message naming the flag and the bad value.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,15 @@ void print_matrix(const char* title, const Mat6& M);
 
 /// Formats a number for tables: 5 significant digits, scientific when small or large.
 std::string fmt_num(double v);
+
+/// `--out` of a command that writes a folder of files: refused (InvalidInput) when it ends in the
+/// extension of one of the files (.csv, .npy, .h5, .hdf5, .png, .json), a file name by mistake.
+void require_folder_name(const std::string& out);
+
+/// Removes from `final_dir` the files an earlier run of the same command left that this run does
+/// not write again (names matching `patterns`, '*' any text; none of `staged`), so that the folder
+/// holds one run's results; says so on stderr. Call just before StagedDir::commit().
+void remove_stale_outputs(const std::filesystem::path& final_dir, const std::filesystem::path& staged,
+                          const std::vector<std::string>& patterns);
 
 }  // namespace pkm::cli

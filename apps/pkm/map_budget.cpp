@@ -23,8 +23,10 @@ MapEstimate estimate_vsi_maps(const VsiMapRequest& req) {
   e.bytes = e.poses_per_map * kMapBytesPerPose;
   if (req.figures) e.bytes += total * kFigureBytesPerPose + e.poses_per_map * kPlotBytesPerPose;
   // npy, HDF5 and a volume's single CSV hold the whole grid (and a volume's CSV text) at once
-  if (req.formats.npy || req.formats.hdf5 || req.volume) e.bytes += total * kWholeGridBytesPerPose;
-  if (req.volume && req.formats.csv) e.bytes += total * (kMapBytesPerPose - 12);
+  e.whole_grid = req.formats.npy || req.formats.hdf5 || req.volume;
+  e.volume_csv = req.volume && req.formats.csv;
+  if (e.whole_grid) e.bytes += total * kWholeGridBytesPerPose;
+  if (e.volume_csv) e.bytes += total * (kMapBytesPerPose - 12);
   double limbs = 1, unknowns = 6;
   if (req.machine) {
     const auto& m = req.machine->machine;
@@ -65,8 +67,13 @@ void check_map_budget(const MapEstimate& e, bool force, const char* what) {
         "{}: {} would need about {} of memory (limit {}; {:.0f} B per pose of a map for the values, statuses "
         "and CSV text{}); use a coarser grid or split the range into several runs",
         what, grid, human_bytes(e.bytes), human_bytes(kMaxBytes), kMapBytesPerPose,
-        e.figures ? fmt::format(", {:.0f} B more per pose for the figures", kFigureBytesPerPose + kPlotBytesPerPose)
-                  : std::string()));
+        (e.figures ? fmt::format(", {:.0f} B more per pose for the figures", kFigureBytesPerPose + kPlotBytesPerPose)
+                   : std::string()) +
+            (e.whole_grid ? fmt::format(", {:.0f} B per pose of every map for the whole grid (npy, HDF5 or a volume)",
+                                        kWholeGridBytesPerPose)
+                          : std::string()) +
+            (e.volume_csv ? fmt::format(", {:.0f} B per pose of every map for the volume's CSV text", kMapBytesPerPose - 12)
+                          : std::string())));
   if (e.seconds > kMaxSeconds && !force)
     throw InvalidInput(fmt::format(
         "{}: {} would take about {} on {} core{} ({} at {:.3g} us per pose and core; limit {}); "

@@ -48,6 +48,8 @@ struct MapEstimate {
   int threads = 1;
   bool accelerated = false;            // the machine has a dedicated kernel
   bool figures = false;
+  bool whole_grid = false;             // npy/HDF5 or a volume: the whole grid held at once
+  bool volume_csv = false;             // a volume's single CSV: its text held at once
 };
 
 /// The estimate for `req` (its machine, grid, layers and figures) on the cores OpenMP will use.

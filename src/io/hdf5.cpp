@@ -79,9 +79,9 @@ void Hdf5File::dataset(const std::string& name, const std::uint8_t* data, const 
   write_dataset(static_cast<hid_t>(file_), path_, name, H5T_NATIVE_UINT8, H5T_STD_U8LE, data, shape);
 }
 
-std::size_t Hdf5File::column(const std::string& name) {
+std::size_t Hdf5File::column(const std::string& name, std::size_t chunk_rows) {
   require(file_ >= 0, "hdf5: the file is closed");
-  const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 8192;
+  const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = std::max<std::size_t>(1, chunk_rows);
   Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   hid_t set = H5I_INVALID_HID;
@@ -119,16 +119,15 @@ void Hdf5File::attribute(const std::string& object, const std::string& name, con
     return InvalidInput(fmt::format("cannot write {}: HDF5 could not write the attribute '{}' of '{}'", path_.string(),
                                     name, object));
   };
+  // a variable-length UTF-8 string: h5py reads it as str, MATLAB's h5readatt as char
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  if (type.id < 0 || H5Tset_size(type.id, std::max<std::size_t>(1, value.size())) < 0 ||
-      H5Tset_cset(type.id, H5T_CSET_UTF8) < 0 || H5Tset_strpad(type.id, H5T_STR_NULLPAD) < 0)
-    throw fail();
+  if (type.id < 0 || H5Tset_size(type.id, H5T_VARIABLE) < 0 || H5Tset_cset(type.id, H5T_CSET_UTF8) < 0) throw fail();
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle obj(H5Oopen(static_cast<hid_t>(file_), object.c_str(), H5P_DEFAULT), H5Oclose);
   if (space.id < 0 || obj.id < 0) throw fail();
   Handle attr(H5Acreate2(obj.id, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  const std::string v = value.empty() ? std::string(1, '\0') : value;
-  if (attr.id < 0 || H5Awrite(attr.id, type.id, v.data()) < 0) throw fail();
+  const char* text = value.c_str();
+  if (attr.id < 0 || H5Awrite(attr.id, type.id, &text) < 0) throw fail();
 }
 
 }  // namespace pkm::io

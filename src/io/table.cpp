@@ -93,12 +93,10 @@ TableWriter::TableWriter(const std::filesystem::path& path, std::vector<TableCol
     for (std::size_t k = 0; k < names.size(); ++k)
       for (std::size_t j = 0; j < k; ++j)
         if (names[j] == names[k]) throw InvalidInput(fmt::format("{}: two columns are named '{}'", path.string(), names[k]));
-    h5_ = std::make_unique<Hdf5File>(file_.hand_over());
-    for (const auto& c : columns_) {
+    for (const auto& c : columns_)
       if (c.name.empty() || c.name.find('/') != std::string::npos || c.name == ".")
         throw InvalidInput(fmt::format("{}: the column name '{}' cannot name an HDF5 dataset", path.string(), c.name));
-      h5_->column(c.name);
-    }
+    h5_ = std::make_unique<Hdf5File>(file_.hand_over());  // the columns come with the first rows
   }
 }
 
@@ -106,6 +104,7 @@ TableWriter::~TableWriter() = default;
 
 void TableWriter::append(const double* rows, std::size_t n) {
   const std::size_t nc = columns_.size();
+  if (n == 0) return;
   if (format_ == TableFormat::csv) {
     // in blocks of rows: the text buffer stays small whatever the chunk
     constexpr std::size_t kRows = 2048;
@@ -127,6 +126,8 @@ void TableWriter::append(const double* rows, std::size_t n) {
     static_assert(sizeof(double) == 8);
     file_.write(std::string_view(reinterpret_cast<const char*>(rows), n * nc * sizeof(double)));
   } else {
+    if (rows_ == 0)  // chunks the size of the first block (a short table stays small), 64 .. 65536 rows
+      for (const auto& c : columns_) h5_->column(c.name, std::clamp<std::size_t>(n, 64, 65536));
     std::vector<double>& col = column_buffer_;
     col.resize(n);
     for (std::size_t c = 0; c < nc; ++c) {
@@ -145,6 +146,11 @@ void TableWriter::commit() {
     require(h.size() == header_bytes_, "npy: the final header does not fit its placeholder");
     file_.rewrite(0, h);
   } else if (format_ == TableFormat::hdf5) {
+    if (rows_ == 0)
+      for (const auto& c : columns_) h5_->column(c.name, 64);
+    std::string names;
+    for (const auto& c : columns_) names += (names.empty() ? "" : ",") + c.name;
+    h5_->attribute("/", "columns", names);
     for (const auto& c : columns_) h5_->attribute(c.name, "units", c.unit);
     for (const auto& [k, v] : attributes_) h5_->attribute("/", k, v);
     h5_->close();

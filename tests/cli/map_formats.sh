@@ -118,6 +118,26 @@ PY
 expect_exit 2 "not a format" "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/bad_m" --format json
 expect_absent "$TMP/bad_m"
 
+# a rerun into the same folder leaves one run's results: the old CSV goes, other files stay
+O="$TMP/rerun"
+expect_exit 0 'wrote' "$PKM" vsi-map --machine 2upr-pru --grid beta=-10:10:3 --grid gamma=-10:10:3 --pose z=400 --wrench $W --out "$O" --no-figures
+echo mine > "$O/notes.txt"
+expect_exit 0 'removed 1 file of an earlier run' "$PKM" vsi-map --machine 2upr-pru --grid beta=-10:10:5 --grid gamma=-10:10:7 \
+  --pose z=400 --wrench $W --out "$O" --no-figures --format npy
+[ ! -e "$O/vsi.csv" ] && [ -e "$O/notes.txt" ] && [ -e "$O/vsi.npy" ] && passes=$((passes + 1)) \
+  || { echo "FAIL: rerun: $(ls "$O")"; fails=$((fails + 1)); }
+expect_exit 2 'give a folder' "$PKM" vsi-map --machine 2upr-pru --grid beta --grid gamma --pose z=400 --wrench $W --out "$TMP/x.csv"
+expect_absent "$TMP/x.csv"
+# an HDF5 table lists its columns in order (root attribute: readers list datasets by name), its attributes are str
+"$PY" - "$TMP/id.hdf5" "$TMP/id.csv" "$TMP/mt_csv/trajectory.csv" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: HDF5 table order/attributes"; fails=$((fails + 1)); }
+import csv, sys, h5py
+head = next(csv.reader(open(sys.argv[2])))
+with h5py.File(sys.argv[1]) as h:
+    assert sorted(h.keys()) == sorted(head), (list(h.keys())[:5], head[:5])
+    assert h.attrs["columns"] == ",".join(head)
+    assert isinstance(h.attrs["machine"], str) and isinstance(h["t"].attrs["units"], str)
+PY
+
 # bad --format: exit 2 before anything is computed, nothing left behind
 expect_exit 2 "'xls' is not a format" "$PKM" vsi-map --machine 2upr-pru --z 300 --beta -10:10:3 --gamma -10:10:3 --wrench $W --out "$TMP/bad1" --format xls
 expect_absent "$TMP/bad1"

@@ -21,12 +21,12 @@ class Hdf5File {
   /// A dataset `name` at the root (C-order shape), contiguous and uncompressed.
   void dataset(const std::string& name, const double* data, const std::vector<std::size_t>& shape);
   void dataset(const std::string& name, const std::uint8_t* data, const std::vector<std::size_t>& shape);
-  /// An extendible 1-D dataset of doubles at the root (in chunks of 8192, uncompressed), grown by append();
-  /// returns its index for append().
-  std::size_t column(const std::string& name);
+  /// An extendible 1-D dataset of doubles at the root (in chunks of `chunk_rows`, uncompressed),
+  /// grown by append(); returns its index for append().
+  std::size_t column(const std::string& name, std::size_t chunk_rows = 8192);
   /// Appends `n` values to column `index`.
   void append(std::size_t index, const double* data, std::size_t n);
-  /// A UTF-8 string attribute on the dataset `object` ("/" for the file's root group).
+  /// A variable-length UTF-8 string attribute on the dataset `object` ("/" for the file's root group).
   void attribute(const std::string& object, const std::string& name, const std::string& value);
   /// Closes the file (also done by the destructor; call it to see a failure).
   void close();

@@ -71,35 +71,6 @@ bool use_avx2(MapKernel kernel) {
   return avx2_kernel_available();
 }
 
-/// Like workspace::sweep_rows(), for kernels that evaluate a whole row at once (several
-/// columns per instruction): `eval_row(outer, Row&, double* value, PoseStatus* status)` fills the row's
-/// inner.size() values and statuses (value NaN unless the status is ok or ill_conditioned).
-/// Each thread owns one Row (its scratch), the same interruption and progress as sweep_rows().
-template <class Row, class EvalRow>
-void sweep_whole_rows(workspace::Map2D& map, const EvalRow& eval_row, const workspace::Progress& progress) {
-  const std::size_t nr = map.outer.size(), nc = map.inner.size();
-  map.value.assign(nr * nc, 0.0);
-  map.status.assign(nr * nc, PoseStatus::ok);
-  std::atomic<std::size_t> done{0};
-  const long n_rows = static_cast<long>(nr);
-#pragma omp parallel
-  {
-    Row row;
-#pragma omp for schedule(dynamic, 2)
-    for (long i = 0; i < n_rows; ++i) {
-      if (interrupt_requested()) continue;
-      const auto r = static_cast<std::size_t>(i);
-      eval_row(map.outer[r], row, map.value.data() + r * nc, map.status.data() + r * nc);
-      const std::size_t d = ++done;
-      if (progress && (d % 16 == 0 || d == nr)) {
-#pragma omp critical(pkm_progress)
-        progress(d, nr);
-      }
-    }
-  }
-  throw_if_interrupted();
-}
-
 bool symmetric_about_zero(const std::vector<double>& g) {
   // g_j = -g_{n-1-j} for every j, to rounding
   return std::equal(g.begin(), g.end(), g.rbegin(),
@@ -137,7 +108,7 @@ workspace::Map2D vsi_map(const Model& m, const Vec6& W_o, double z, const std::v
   const bool mirrored = symmetric_about_zero(gamma) && reachable_gamma;
   if (use_avx2(kernel_choice)) {
     const lanes::Params params = lane_params(m);
-    sweep_whole_rows<LanesRow>(
+    workspace::sweep_whole_rows<LanesRow>(
         map,
         [&](double b, LanesRow& r, double* value, PoseStatus* status) {
           kernel.prepare_row(b, z, r.row);
