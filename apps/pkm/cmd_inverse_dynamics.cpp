@@ -112,7 +112,7 @@ Layout named_layout(const mech::Machine& m, const TableReader& table) {
   for (std::size_t c = 0; c < used.size(); ++c)
     if (!used[c] && n_unused++ < 8) unused += (unused.empty() ? "" : ", ") + table.columns()[c];
   if (n_unused > 0)
-    fmt::print(stderr, "warning: {}: column{} {}{} not used by machine {}\n", table.path(), n_unused > 1 ? "s" : "", unused,
+    fmt::print(stderr, "pkm: warning: {}: column{} {}{} not used by machine {}\n", table.path(), n_unused > 1 ? "s" : "", unused,
                n_unused > 8 ? fmt::format(" and {} more", n_unused - 8) : "", m.name);
   return L;
 }

@@ -144,7 +144,7 @@ void run(const Options& o) {
         z_at_max = s.layer;
       }
     }
-    fmt::print("VSI volume (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over {} x {} x {}, {} x {} x {} poses:\n",
+    fmt::print("VSI volume (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}, {}), {} x {} x {} poses:\n",
                m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, Z.name, X.name, Y.name,
                req.layer_values.size(), req.outer_values.size(), req.inner_values.size());
     if (all.ok == 0)
@@ -157,7 +157,7 @@ void run(const Options& o) {
                  all.inner_at_max, 100.0 * static_cast<double>(all.ok) / static_cast<double>(all.total()),
                  all.unreachable, all.singular, all.ill_conditioned, all.limit);
   } else {
-  fmt::print("VSI maps (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over {} x {}, {} x {} poses per map:\n",
+  fmt::print("VSI maps (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}), {} x {} poses per map:\n",
              m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, X.name, Y.name,
              req.outer_values.size(), req.inner_values.size());
   fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6} {:>12} {:>9} {:>15} {:>6}\n", "map", "VSI min", "VSI max",
