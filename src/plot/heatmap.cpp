@@ -76,7 +76,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   const double text = std::min(1.0, 1640.0 / w);
   plschr(0, 0.9 * text);
   // margins in pixels, so one panel and many look alike
-  const double left = 90.0 / w, right = 1.0 - 150.0 / w, gap = 70.0 / w;
+  const double left = 110.0 / w, right = 1.0 - 165.0 / w, gap = 70.0 / w;
   const double pw = (right - left - gap * (n - 1)) / n;
   for (int ip = 0; ip < n; ++ip) {
     const auto& p = panels[static_cast<std::size_t>(ip)];
@@ -146,10 +146,10 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
   plschr(0, 0.65 * text);
-  plptex(right + 75.0 / w, 0.13, 1, 0, 0.5, "grey: unreachable");
-  plptex(right + 75.0 / w, 0.09, 1, 0, 0.5, "black: singular");
-  plptex(right + 75.0 / w, 0.05, 1, 0, 0.5, "orange: joint limit");
-  plptex(right + 75.0 / w, 0.01, 1, 0, 0.5, "hatched: ill-conditioned");
+  plptex(1.0 - 8.0 / w, 0.13, 1, 0, 1.0, "grey: unreachable");
+  plptex(1.0 - 8.0 / w, 0.09, 1, 0, 1.0, "black: singular");
+  plptex(1.0 - 8.0 / w, 0.05, 1, 0, 1.0, "orange: joint limit");
+  plptex(1.0 - 8.0 / w, 0.01, 1, 0, 1.0, "hatched: ill-conditioned");
 }
 
 }  // namespace pkm::plot
