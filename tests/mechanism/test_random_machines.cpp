@@ -39,9 +39,11 @@ struct Bound {
   /// max |K_ij - K_ji| / sqrt(K_ii K_jj) of sum W C^-1 W^T: round-off, 100 eps (measured
   /// 6.5e-16 with -march=native, 2.1e-15 on a plain build).
   static constexpr double symmetry = test::tol::roundoff;
-  /// max |K(W T) - K(W)| / max |K|, T random with cond < 100; measured 1.7e-11
-  /// (about cond(T)^2 eps).
-  static constexpr double basis = 5e-11;
+  /// max |K(W T) - K(W)| / max |K|, T random with cond < 100; measured 1.7e-11 with the SVD
+  /// wrench bases; with the QR bases of issue 14 (an actuation wrench scaled by 1 / R_kk, not
+  /// unit) 2.5e-11 with -march=native and 6.4e-11 on the plain sanitizer build (3-RPS seed 8009,
+  /// pose 3): round-off of cond(T)^2 eps times the spread of the basis columns' norms.
+  static constexpr double basis = 8e-11;
   /// assemble_stiffness against 0.5 (K + K^T) of the raw sum, / max |K|: round-off, 100 eps
   /// (measured 3.7e-16).
   static constexpr double assembly = test::tol::roundoff;
