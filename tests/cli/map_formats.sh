@@ -5,6 +5,11 @@ source "$(dirname "$0")/lib.bash"
 PY=/usr/bin/python3
 CHECK="$SRC/tests/cli/check_grid_formats.py"
 W=0,0,1,0,0,0
+# a sanitizer build runs the dynamics about 50 times slower: fewer states (one chunk), one machining pair
+SAN=0
+if ldd "$PKM" 2>/dev/null | grep -q 'lib[at]san'; then SAN=1; fi
+NSTATES=66000
+[ $SAN -eq 1 ] && NSTATES=3000
 check() {  # check FOLDER STEM FIELDS AXES CSV...
   if "$PY" "$CHECK" "$@" >"$TMP/check.out" 2>&1; then passes=$((passes + 1)); else
     echo "FAIL: formats differ in $1: $(head -c 800 "$TMP/check.out")"; fails=$((fails + 1)); fi
@@ -66,9 +71,9 @@ fields=$(head -1 "$O/inertia.csv" | cut -d, -f3- | sed 's/,status$//')
 check "$O" inertia "$fields" x,y "$O/inertia.csv"
 
 # inverse-dynamics tables: a structured .npy (a record array) and an HDF5 file of columns, each
-# equal to the CSV to the last digit; more states than one chunk of 65536 (two appends)
-awk 'BEGIN { print "t,z,z_vel,z_acc,a,a_vel,a_acc,b,b_vel,b_acc";
-  for (i = 0; i < 66000; i++) { t = i * 1e-4; printf "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t,
+# equal to the CSV to the last digit; more states than one chunk of 65536 (two appends; one in a sanitizer build)
+awk -v n=$NSTATES 'BEGIN { print "t,z,z_vel,z_acc,a,a_vel,a_acc,b,b_vel,b_acc";
+  for (i = 0; i < n; i++) { t = i * 1e-4; printf "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t,
     800 + 10 * sin(t), 10 * cos(t), -10 * sin(t), 3 * sin(2 * t), 6 * cos(2 * t), -12 * sin(2 * t), 2 * cos(t), -2 * sin(t), -2 * cos(t) } }' > "$TMP/st.csv"
 for f in csv npy hdf5; do
   expect_exit 0 'wrote' "$PKM" inverse-dynamics --machine 3-prs --states "$TMP/st.csv" --out "$TMP/id.$f" --format $f
@@ -79,7 +84,7 @@ import csv, sys, numpy as np, h5py
 rows = list(csv.reader(open(sys.argv[1])))
 head, body = rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
 a = np.load(sys.argv[2])
-assert a.shape == (66000,) and list(a.dtype.names) == head, (a.shape, a.dtype.names)
+assert a.shape == (len(body),) and len(body) in (3000, 66000) and list(a.dtype.names) == head, (a.shape, a.dtype.names)
 for j, n in enumerate(head):
     assert np.array_equal(a[n], body[:, j]), n
 with h5py.File(sys.argv[3]) as h:
@@ -94,8 +99,10 @@ expect_exit 2 "not a format" "$PKM" inverse-dynamics --machine 3-prs --states "$
 expect_absent "$TMP/bad.x"
 
 # machining: the trajectory table as npy or HDF5 (the seed-001 layout and a generic machine)
-expect_exit 0 'trajectory.h5' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_h5" --format hdf5
-expect_exit 0 'trajectory.csv' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_csv"
+if [ $SAN -eq 0 ]; then
+  expect_exit 0 'trajectory.h5' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_h5" --format hdf5
+  expect_exit 0 'trajectory.csv' "$PKM" machining --machine 3ptt-2r --case fast --out "$TMP/mc_csv"
+fi
 expect_exit 0 'trajectory.npy' "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,900 --out "$TMP/mt_npy" --format npy
 expect_exit 0 'trajectory.csv' "$PKM" machining --machine tricept --case 3axis --tip-only --origin 0,0,900 --out "$TMP/mt_csv"
 "$PY" - "$TMP" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: machining trajectories differ between formats"; fails=$((fails + 1)); }
@@ -104,11 +111,13 @@ T = sys.argv[1]
 def table(path):
     rows = list(csv.reader(open(path)))
     return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
-head, body = table(f"{T}/mc_csv/trajectory.csv")
-with h5py.File(f"{T}/mc_h5/trajectory.h5") as h:
-    for j, n in enumerate(head):
-        assert np.array_equal(h[n][...], body[:, j]), n
-    assert h["T_C"].attrs["units"] in ("N*m", b"N*m") and h["s1"].attrs["units"] in ("mm", b"mm")
+import os
+if os.path.exists(f"{T}/mc_csv/trajectory.csv"):  # not in a sanitizer build
+    head, body = table(f"{T}/mc_csv/trajectory.csv")
+    with h5py.File(f"{T}/mc_h5/trajectory.h5") as h:
+        for j, n in enumerate(head):
+            assert np.array_equal(h[n][...], body[:, j]), n
+        assert h["T_C"].attrs["units"] == "N*m" and h["s1"].attrs["units"] == "mm"
 head, body = table(f"{T}/mt_csv/trajectory.csv")
 a = np.load(f"{T}/mt_npy/trajectory.npy")
 assert list(a.dtype.names) == head and len(a) == len(body) > 100
