@@ -1,9 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per area folder (tests/<area>/*.cpp); tests/support holds shared helpers.
+# One test program per area folder (tests/<area>/*.cpp, the areas of src/), and one per machine
+# under tests/machines/<name>/ (test_<name>); tests/support holds shared helpers.
 file(GLOB PKM_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(area_dir ${PKM_TEST_AREAS})
+file(GLOB PKM_TEST_MACHINES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/machines/*)
+foreach(area_dir ${PKM_TEST_AREAS} ${PKM_TEST_MACHINES})
   get_filename_component(area ${area_dir} NAME)
   if(NOT IS_DIRECTORY ${area_dir} OR area STREQUAL "data" OR area STREQUAL "support"
      OR area STREQUAL "cli" OR area STREQUAL "install")

@@ -19,7 +19,7 @@
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
 #include "pkm/machining/simulation.hpp"
-#include "ptt3_2r/trajectory.hpp"
+#include "machines/ptt3_2r/trajectory.hpp"
 
 using namespace pkm;
 namespace mech = pkm::mechanism;

@@ -23,14 +23,7 @@ namespace ptt = pkm::machines::ptt3_2r;
 
 namespace {
 
-/// Worst |A_ij - B_ij| / sqrt(B_ii B_jj): compliance entries scaled by their row and column
-/// (the conformance script's measure).
-double scaled_error(const Mat6& A, const Mat6& B) {
-  double w = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) w = std::max(w, std::abs(A(i, j) - B(i, j)) / std::sqrt(std::abs(B(i, i) * B(j, j))));
-  return w;
-}
+using test::scaled_error;
 
 // Agreement measured at about 1e-13 (scaled compliance) and 1e-12 mm: two exact formulations
 // in double precision; the format's contract is 1e-9.

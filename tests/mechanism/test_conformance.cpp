@@ -19,13 +19,7 @@ namespace mech = pkm::mechanism;
 namespace up = pkm::machines::upr_pru;
 
 namespace {
-/// max |C_ij - R_ij| / sqrt(|R_ii R_jj|), the compliance score of conformance.py.
-double scaled_error(const Mat6& C, const Mat6& R) {
-  double e = 0;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) e = std::max(e, std::abs(C(i, j) - R(i, j)) / std::sqrt(std::abs(R(i, i) * R(j, j))));
-  return e;
-}
+using test::scaled_error;
 double rel1(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
 }  // namespace
 

@@ -1,7 +1,7 @@
 // Pose statuses beyond ok / unreachable: joint limits (status limit, naming the joint, its value
 // and its limits), a limb at full stretch (singular, a boundary, not unreachable), the
 // ill-conditioned thresholds and the soft direction of a singular stiffness in words, on the
-// single-pose path and the allocation-free map path.
+// single-pose path (the map path: tests/workspace/test_map_status.cpp).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -17,7 +17,6 @@
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/mechanism/sweep.hpp"
 #include "pkm/stiffness/assembly.hpp"
-#include "pkm/workspace/vsi_map.hpp"
 
 using namespace pkm;
 namespace mech = pkm::mechanism;
@@ -48,23 +47,9 @@ TEST(Status, LimbAtFullStretchIsSingularNotUnreachable) {
   EXPECT_EQ(close(m, {0, -100.5, 0}, d), PoseStatus::unreachable) << d.message;
   EXPECT_TRUE(contains(d.message, "cannot meet the platform")) << d.message;
   EXPECT_EQ(close(m, {0, -99.5, 0}, d), PoseStatus::ok) << d.message;
-  // the same in a map row through the boundary (warm starts)
-  workspace::VsiMapRequest req;
-  req.outer = 0;
-  req.inner = 1;
-  req.outer_values = {0.0, 1e-9};
-  req.inner_values = {-98, -99, -100, -101};
-  req.task = {0, 0, 0};
-  req.W_o << 1, 1, 0, 0, 0, 100;
-  const auto map = workspace::vsi_map_generic(m, req);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_NE(map.status[i * 4 + 0], PoseStatus::unreachable);
-    EXPECT_EQ(map.status[i * 4 + 2], PoseStatus::singular);
-    EXPECT_EQ(map.status[i * 4 + 3], PoseStatus::unreachable);
-  }
 }
 
-TEST(Status, JointOutsideItsLimitsIsLimitOnEveryPath) {
+TEST(Status, JointOutsideItsLimitsIsLimit) {
   auto m = rrr();
   const std::vector<double> task{20, 10, 5 * units::deg};
   mech::PoseData d;
@@ -95,17 +80,6 @@ TEST(Status, JointOutsideItsLimitsIsLimitOnEveryPath) {
   A2.limits.max[0] = A2.offset + a2 - 0.005;
   EXPECT_EQ(close(m, task, d), PoseStatus::limit);
   EXPECT_TRUE(contains(d.message, "joint A2 (R) of limb leg2")) << d.message;
-  // the map path gives the same status
-  workspace::VsiMapRequest req;
-  req.outer = 0;
-  req.inner = 1;
-  req.outer_values = {0, 20};
-  req.inner_values = {0, 10};
-  req.task = task;
-  req.W_o << 1, 1, 0, 0, 0, 100;
-  const auto map = workspace::vsi_map_generic(m, req);
-  EXPECT_EQ(map.status[3], PoseStatus::limit);  // (20, 10)
-  EXPECT_TRUE(std::isnan(map.value[3]));
 }
 
 TEST(Status, PrismaticUniversalAndSphericalLimits) {
@@ -182,16 +156,6 @@ TEST(Status, SingularStiffnessNamesTheSoftDirection) {
     EXPECT_EQ(e.status(), PoseStatus::singular);
     EXPECT_TRUE(contains(e.what(), "the soft direction is mostly rotation about z at o")) << e.what();
   }
-  // the map path: singular too
-  workspace::VsiMapRequest req;
-  req.outer = 0;
-  req.inner = 1;
-  req.outer_values = {-1, 0};
-  req.inner_values = {-1, 0};
-  req.task = {0, 0, 0};
-  req.W_o = W;
-  const auto map = workspace::vsi_map_generic(m, req);
-  EXPECT_EQ(map.status[3], PoseStatus::singular);
 }
 
 TEST(Status, SoftDirectionInWords) {
@@ -238,28 +202,6 @@ TEST(Status, IllConditionedThresholds) {
   const std::string why = stiffness::ill_conditioned_reason(stiffness::Conditioning{1e9, Vec6::Zero(), 1}, D, size);
   EXPECT_TRUE(contains(why, "span 9.0 decades")) << why;
   EXPECT_TRUE(contains(why, "moves o by 4.01 mm")) << why;
-}
-
-TEST(Status, IllConditionedPoseKeepsItsVsiInMaps) {
-  // a moment far beyond the small-displacement range: every pose ill-conditioned, the VSI kept
-  const auto m = rrr();
-  EXPECT_NEAR(mech::machine_size(m), 400, 1e-9);
-  workspace::VsiMapRequest req;
-  req.outer = 0;
-  req.inner = 1;
-  req.outer_values = {-10, 10};
-  req.inner_values = {-10, 10};
-  req.task = {0, 0, 0};
-  req.W_o << 0, 0, 0, 0, 0, 1e12;
-  const auto big = workspace::vsi_map_generic(m, req);
-  req.W_o << 0, 0, 0, 0, 0, 1;
-  const auto small = workspace::vsi_map_generic(m, req);
-  for (std::size_t k = 0; k < 4; ++k) {
-    EXPECT_EQ(big.status[k], PoseStatus::ill_conditioned);
-    EXPECT_EQ(small.status[k], PoseStatus::ok);
-    // kappa is 1 / (W^T C W): 1e24 times smaller for the 1e12 times larger wrench
-    EXPECT_NEAR(big.value[k] * 1e24 / small.value[k], 1, 1e-9);
-  }
 }
 
 TEST(Status, GalleryLimitsHoldTheirRanges) {

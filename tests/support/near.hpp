@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -44,6 +45,19 @@ template <typename A, typename B>
     << actual.format(f) << "\nexpected:\n"
     << expected.format(f);
   return ::testing::AssertionFailure() << s.str();
+}
+
+/// Worst |A_ij - B_ij| / sqrt(|B_ii B_jj|): the entries of a compliance (or stiffness) matrix
+/// against a reference, each scaled by its row and column (unit-free; the compliance score of
+/// the format's conformance script tests/data/conformance.py).
+template <typename A, typename B>
+double scaled_error(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<B>& reference) {
+  double e = 0;
+  for (Eigen::Index i = 0; i < actual.rows(); ++i)
+    for (Eigen::Index j = 0; j < actual.cols(); ++j)
+      e = std::max(e, std::abs(actual(i, j) - reference(i, j)) /
+                          std::sqrt(std::abs(reference(i, i) * reference(j, j))));
+  return e;
 }
 
 /// Tolerances shared by the suite.

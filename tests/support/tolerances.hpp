@@ -16,7 +16,7 @@ inline constexpr double eps = std::numeric_limits<double>::epsilon();
 /// The multiple used for the round-off of a few dozen floating-point operations.
 inline constexpr double roundoff = 100 * eps;
 
-/// 2-UPR-PRU stiffness (tests/upr_pru).
+/// 2-UPR-PRU stiffness (tests/machines/upr_pru).
 namespace upr_pru {
 /// sum_i W_i C_i^-1 W_i^T against its transpose and against assemble_stiffness (relative to
 /// the largest entry): round-off of one 6x6 product per limb. Measured: 3.4e-16 (worst entry, 24 poses).
@@ -56,7 +56,7 @@ inline constexpr double mj_inverse_unactuated = 100;
 }  // namespace pkm::test::tol
 
 namespace pkm::test::ptt {
-/// Test tolerances for the 3PTT-2R dynamics and kinematics (tests/ptt3_2r).
+/// Test tolerances for the 3PTT-2R dynamics and kinematics (tests/machines/ptt3_2r).
 struct PttTol {
   static constexpr double fd_central = 1e-6;          ///< central differences with h ~ 1e-4..1e-5 (relative)
   static constexpr double second_formulation = 1e-6;  ///< Lagrange (FD of M and U) vs Kane, relative

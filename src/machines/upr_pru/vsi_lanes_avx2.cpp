@@ -4,7 +4,7 @@
 // with other translation units. The same model as VsiKernel (vsi_kernel.cpp), written out for
 // this machine's structure, with LDL^T factorisations instead of Cholesky (no square roots; the
 // pivots D_i are the squared Cholesky pivots the singularity test looks at).
-// tests/upr_pru/test_vsi_lanes.cpp holds it equal to VsiKernel.
+// tests/machines/upr_pru/test_vsi_lanes.cpp holds it equal to VsiKernel.
 #include "vsi_lanes.hpp"
 
 #if defined(__AVX2__) && defined(__FMA__)

@@ -12,7 +12,7 @@ namespace pkm::machines::upr_pru {
 /// build has it and the CPU supports it, unless the environment variable PKM_VSI_KERNEL is
 /// "scalar"; `scalar` forces the scalar VsiKernel; `avx2` asks for the vector kernel (throws
 /// InvalidInput when it is not available). Both give the same map to rounding
-/// (tests/upr_pru/test_vsi_lanes.cpp).
+/// (tests/machines/upr_pru/test_vsi_lanes.cpp).
 enum class MapKernel { automatic, scalar, avx2 };
 
 /// True if the 4-lane AVX2 + FMA map kernel is compiled in and this CPU can run it.

@@ -5,8 +5,8 @@
 
 #include "pkm/core/error.hpp"
 #include "pkm/io/machine_file.hpp"
-#include "pkm/machines/registry.hpp"
 #include "pkm/machines/upr_pru/file.hpp"
+#include "support/reference.hpp"
 
 using namespace pkm;
 
@@ -32,21 +32,28 @@ const char* good =
     "  pru: {d: 100, E: 210000, G: 80000}\n";
 }  // namespace
 
-TEST(MachineFileUprPru, ShippedFileEqualsBuiltIn) {
-  const auto m = machines::upr_pru::load_file(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml");
-  const auto t = machines::upr_pru::Model::table1();
-  EXPECT_EQ(m.l1, t.l1);
-  EXPECT_EQ(m.l2, t.l2);
-  EXPECT_EQ(m.l3, t.l3);
-  EXPECT_EQ(m.l, t.l);
-  EXPECT_EQ(m.upr_section.A, t.upr_section.A);
-  EXPECT_EQ(m.pru_section.J, t.pru_section.J);
-  EXPECT_EQ(m.upr_material.E, t.upr_material.E);
-  EXPECT_EQ(m.pru_material.G, t.pru_material.G);
-  EXPECT_EQ(io::machine_type(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml"), "2upr-pru");
+// The shipped dedicated file, read by its loader, gives the seed paper's Table 1 as transcribed
+// in tests/data/seed000_2upr_pru.json (independent of Model::table1(), which the registry and
+// the loader's defaults share): the lengths and moduli exactly, the rods' area as printed
+// (7853.98 mm^2, rounded to 6 digits: within 1e-6 relative of pi d^2 / 4).
+TEST(MachineFileUprPru, ShippedFileGivesThePublishedTable1) {
+  const std::string path = std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml";
+  const auto m = machines::upr_pru::load_file(path);
+  const auto t = test::load_reference("seed000_2upr_pru.json").at("table1_parameters");
+  EXPECT_EQ(m.l1, t.at("l1").get<double>());
+  EXPECT_EQ(m.l2, t.at("l2").get<double>());
+  EXPECT_EQ(m.l3, t.at("l3").get<double>());
+  EXPECT_EQ(m.l, t.at("l").get<double>());
+  for (const auto* s : {&m.upr_section, &m.pru_section}) {
+    EXPECT_EQ(s->d, t.at("d").get<double>());
+    EXPECT_NEAR(s->A, t.at("A").get<double>(), 1e-6 * t.at("A").get<double>());
+  }
+  for (const auto* mat : {&m.upr_material, &m.pru_material}) {
+    EXPECT_EQ(mat->E, t.at("E").get<double>());
+    EXPECT_EQ(mat->G, t.at("G").get<double>());
+  }
+  EXPECT_EQ(io::machine_type(path), "2upr-pru");
 }
-
-TEST(MachineFileUprPru, ResolveBuiltInName) { EXPECT_EQ(machines::resolve("2upr-pru").upr_pru->l, 550.0); }
 
 TEST(MachineFileUprPru, EveryProblemNamedWithItsPlace) {
   std::string s = good;

@@ -1,15 +1,21 @@
 // 3PTT-2R machine files: the example equals the built-in machine; bad files name key and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 #include <regex>
 #include <unistd.h>
 
 #include "pkm/core/error.hpp"
 #include "pkm/io/machine_file.hpp"
 #include "pkm/machines/ptt3_2r/file.hpp"
-#include "pkm/machines/registry.hpp"
+#include "pkm/core/units.hpp"
+#include "pkm/io/machine_format1.hpp"
 
 namespace pkm::io {
 namespace {
@@ -72,8 +78,59 @@ std::string load_error(const std::string& text) {
 
 TEST(Ptt3MachineFile, ExampleEqualsBuiltInDefaults) {
   expect_equal(machines::ptt3_2r::load_file(kExample), ptt::Model::defaults());
-  expect_equal(*machines::resolve("3ptt-2r").ptt3_2r, ptt::Model::defaults());
   EXPECT_EQ(machine_type(kExample), "3ptt-2r");
+}
+
+// The dedicated file, read by its loader, against the gallery's format-1 description of the
+// same machine (machines/3ptt-2r.yaml, its parameter values as the generic loader evaluates
+// them, file units): two files written separately, read by two loaders; among them Table 1 of
+// seed 001 (screw radius 814, platform radius 312, link length 495 mm, stroke 850 mm).
+TEST(Ptt3MachineFile, ExampleEqualsTheGalleryDescription) {
+  const auto m = machines::ptt3_2r::load_file(kExample);
+  const auto g = load_format1(std::string(PKM_SOURCE_DIR) + "/machines/3ptt-2r.yaml");
+  std::map<std::string, double> p(g.parameters.begin(), g.parameters.end());
+  const auto param = [&](const std::string& name) {
+    EXPECT_TRUE(p.count(name)) << name;
+    return p[name];
+  };
+  const double kg = units::kg, kg_m2 = units::kg_m2, deg = units::deg;
+  const std::vector<std::pair<std::string, std::pair<double, double>>> same = {
+      {"a1", {m.screw_angle[0], param("a1") * deg}},
+      {"a2", {m.screw_angle[1], param("a2") * deg}},
+      {"a3", {m.screw_angle[2], param("a3") * deg}},
+      {"screw_radius", {m.screw_radius, param("screw_radius")}},
+      {"saddle_offset", {m.saddle_offset, param("saddle_offset")}},
+      {"platform_radius", {m.platform_radius, param("platform_radius")}},
+      {"link_length", {m.link_length, param("link_length")}},
+      {"link_spacing", {m.link_spacing, param("link_spacing")}},
+      {"link_radius", {m.link_radius, param("link_radius")}},
+      {"stroke", {m.stroke_length, param("stroke")}},
+      {"saddle_mass", {m.saddle_mass, param("saddle_mass") * kg}},
+      {"link_mass", {m.link_mass, param("link_mass") * kg}},
+      {"platform_mass", {m.platform_mass, param("platform_mass") * kg}},
+      {"h1_mass", {m.h1_mass, param("h1_mass") * kg}},
+      {"h2_mass", {m.h2_mass, param("h2_mass") * kg}},
+      {"h1_com_x", {m.h1_com.x(), param("h1_com_x")}},
+      {"h1_com_z", {m.h1_com.z(), param("h1_com_z")}},
+      {"h2_com_x", {m.h2_com.x(), param("h2_com_x")}},
+      {"h2_com_z", {m.h2_com.z(), param("h2_com_z")}},
+      {"h1_Ixx", {m.h1_inertia.x(), param("h1_Ixx") * kg_m2}},
+      {"h1_Izz", {m.h1_inertia.z(), param("h1_Izz") * kg_m2}},
+      {"h2_Iyy", {m.h2_inertia.y(), param("h2_Iyy") * kg_m2}},
+      {"h2_Izz", {m.h2_inertia.z(), param("h2_Izz") * kg_m2}},
+      {"d2_z", {m.d2.z(), param("d2_z")}},
+      {"tip_z", {m.d_tip.z(), param("tip_z")}},
+      {"screw_drive", {m.screw_reflected_mass, param("screw_drive") * kg}},
+      {"rotor_C", {m.rotor_inertia_C, param("rotor_C") * kg_m2}},
+      {"rotor_A", {m.rotor_inertia_A, param("rotor_A") * kg_m2}},
+      {"g", {m.gravity.z(), -param("g") * units::m}},
+  };
+  // one unit conversion of a decimal value: a few ulps of the value
+  for (const auto& [name, v] : same) EXPECT_NEAR(v.first, v.second, 4e-16 * std::abs(v.second)) << name;
+  EXPECT_EQ(m.screw_radius, 814.0);  // Table 1 of seed 001, as printed
+  EXPECT_EQ(m.platform_radius, 312.0);
+  EXPECT_EQ(m.link_length, 495.0);
+  EXPECT_EQ(m.stroke_length, 850.0);
 }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
