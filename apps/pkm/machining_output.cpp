@@ -247,9 +247,161 @@ nlohmann::json machining_summary_json(const MachiningRun& run) {
   return j;
 }
 
+namespace {
+
+// What every figure of a machining run draws from: its samples as columns, its time axis, the
+// title's case, and where the figure goes (dir/prefix).
+struct Figures {
+  io::StagedDir& dir;
+  const std::string& prefix;
+  const MachiningRun& run;
+  std::vector<double> t;
+  std::string title_case;
+
+  /// One value of every sample, in time order.
+  template <typename F>
+  std::vector<double> col(F fn) const {
+    std::vector<double> v(run.samples.size());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = fn(run.samples[k]);
+    return v;
+  }
+  std::string path(const std::string& name) const { return dir.path(prefix + name); }
+};
+
+// (a)+(b) surface with the tool path, 3-D: rings and spokes of the asphere, path on top.
+std::string surface_path_figure(const Figures& f) {
+  plot::View3D v;
+  v.title = "Workpiece surface and tool path (" + f.title_case + ")";
+  v.x_label = "x (mm)";
+  v.y_label = "y (mm)";
+  v.z_label = "z (mm)";
+  const auto& surf = f.run.mc.surface;
+  const double R = surf.aperture;
+  for (int ring = 1; ring <= 10; ++ring) {
+    plot::Polyline3 l;
+    const double r = R * ring / 10.0;
+    for (int k = 0; k <= 120; ++k) {
+      const double a = 2 * std::numbers::pi * k / 120.0;
+      l.x.push_back(r * std::cos(a));
+      l.y.push_back(r * std::sin(a));
+      l.z.push_back(mc_::height(surf, l.x.back(), l.y.back()));
+    }
+    v.lines.push_back(std::move(l));
+  }
+  for (int sp = 0; sp < 24; ++sp) {
+    plot::Polyline3 l;
+    const double a = 2 * std::numbers::pi * sp / 24.0;
+    for (int k = 0; k <= 40; ++k) {
+      const double r = R * k / 40.0;
+      l.x.push_back(r * std::cos(a));
+      l.y.push_back(r * std::sin(a));
+      l.z.push_back(mc_::height(surf, l.x.back(), l.y.back()));
+    }
+    v.lines.push_back(std::move(l));
+  }
+  plot::Polyline3 path;
+  path.highlight = true;
+  path.x = f.col([](const mc_::Sample& s) { return s.tool.p_tip.x(); });
+  path.y = f.col([](const mc_::Sample& s) { return s.tool.p_tip.y(); });
+  path.z = f.col([](const mc_::Sample& s) { return s.tool.p_tip.z(); });
+  v.lines.push_back(std::move(path));
+  plot::view3d_figure(f.path("surface_path.png"), v);
+  return "surface_path.png";
+}
+
+// (c) plan projection of the tool tip and the platform centre.
+std::string path_plan_figure(const Figures& f) {
+  plot::Panel p;
+  p.title = "Plan projection (" + f.title_case + ")";
+  p.x_label = "x (mm)";
+  p.y_label = "y (mm)";
+  p.equal_aspect = true;
+  p.series.push_back({"tool tip", f.col([](const mc_::Sample& s) { return s.tool.p_tip.x(); }),
+                      f.col([](const mc_::Sample& s) { return s.tool.p_tip.y(); })});
+  p.series.push_back({"platform centre", f.col([](const mc_::Sample& s) { return s.x(0); }),
+                      f.col([](const mc_::Sample& s) { return s.x(1); })});
+  plot::line_figure(f.path("path_plan.png"), {p}, 900, 900);
+  return "path_plan.png";
+}
+
+// (d) z against time.
+std::string z_time_figure(const Figures& f) {
+  plot::Panel a, b;
+  a.title = "Tool-tip height (" + f.title_case + ")";
+  a.x_label = "t (s)";
+  a.y_label = "tcp z (mm)";
+  a.series.push_back({"tool tip z", f.t, f.col([](const mc_::Sample& s) { return s.tool.p_tip.z(); })});
+  b.title = "Platform height";
+  b.x_label = "t (s)";
+  b.y_label = "platform z (mm)";
+  b.series.push_back({"platform z", f.t, f.col([](const mc_::Sample& s) { return s.x(2); })});
+  plot::line_figure(f.path("z_time.png"), {a, b});
+  return "z_time.png";
+}
+
+// Actuator efforts.
+std::string efforts_figure(const Figures& f) {
+  plot::Panel a, b;
+  a.title = "Screw forces (" + f.title_case + ")";
+  a.x_label = "t (s)";
+  a.y_label = "force (N)";
+  for (int i = 0; i < 3; ++i)
+    a.series.push_back({mc_::effort_name(i), f.t, f.col([i](const mc_::Sample& s) { return s.tau.total(i); })});
+  b.title = "Head motor torques";
+  b.x_label = "t (s)";
+  b.y_label = "torque (N m)";
+  for (int i = 3; i < 5; ++i)
+    b.series.push_back(
+        {mc_::effort_name(i), f.t, f.col([i](const mc_::Sample& s) { return s.tau.total(i) * kNmm_to_Nm; })});
+  plot::line_figure(f.path("efforts.png"), {a, b});
+  return "efforts.png";
+}
+
+// Split of the screw-1 force and of the A torque.
+std::string effort_split_figure(const Figures& f) {
+  std::vector<plot::Panel> panels;
+  const char* part_label[4] = {"gravity", "inertial", "Coriolis", "cutting"};
+  for (int i : {0, 4}) {
+    plot::Panel p;
+    p.title = fmt::format("Parts of {} ({})", mc_::effort_name(i), f.title_case);
+    p.x_label = "t (s)";
+    p.y_label = i < 3 ? "force (N)" : "torque (N m)";
+    for (int q = 0; q < 4; ++q)
+      p.series.push_back(
+          {part_label[q], f.t, f.col([&, i, q](const mc_::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
+    panels.push_back(std::move(p));
+  }
+  plot::line_figure(f.path("effort_split.png"), panels);
+  return "effort_split.png";
+}
+
+// Coupling against time: screw-screw, screw-head and C-A entries, and the coupling force.
+std::string coupling_figure(const Figures& f) {
+  plot::Panel a, b, c;
+  a.title = "Normalised inertia coupling |M_ij|/sqrt(M_ii M_jj), screw-screw (" + f.title_case + ")";
+  b.title = "Normalised inertia coupling, screw-head and C-A";
+  for (auto* p : {&a, &b}) {
+    p->x_label = "t (s)";
+    p->y_label = "coupling (1)";
+  }
+  c.title = "Coupling force sum_(j!=i) M_ij q''_j on the screws";
+  c.x_label = "t (s)";
+  c.y_label = "force (N)";
+  for (int i = 0; i < 5; ++i)
+    for (int j = i + 1; j < 5; ++j)
+      (j < 3 ? a : b).series.push_back({pair_name(i, j), f.t, f.col([i, j](const mc_::Sample& s) {
+                                          return s.coupling(i, j);
+                                        })});
+  for (int i = 0; i < 3; ++i)
+    c.series.push_back({mc_::effort_name(i), f.t, f.col([i](const mc_::Sample& s) { return s.cross_force(i); })});
+  plot::line_figure(f.path("coupling.png"), {a, b, c});
+  return "coupling.png";
+}
+
+}  // namespace
+
 std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::string& prefix,
                                                  const MachiningRun& run, io::TableFormat format) {
-  const auto& S = run.samples;
   {
     const auto [cols, rows] = trajectory_table(run);
     io::TableWriter t(dir.path(prefix + trajectory_file(format)), cols, format,
@@ -259,141 +411,10 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
   }
   dir.write(prefix + "summary.json", machining_summary_json(run).dump(2) + "\n");
 
-  const std::size_t n = S.size();
-  auto col = [&](auto f) {
-    std::vector<double> v(n);
-    for (std::size_t k = 0; k < n; ++k) v[k] = f(S[k]);
-    return v;
-  };
-  const auto t = col([](const mc_::Sample& s) { return s.path.t; });
-  const std::string title_case = fmt::format("3PTT-2R, case {}", run.mc.name);
-  std::vector<std::string> figures;
-
-  // (a)+(b) surface with the tool path, 3-D: rings and spokes of the asphere, path on top.
-  {
-    plot::View3D v;
-    v.title = "Workpiece surface and tool path (" + title_case + ")";
-    v.x_label = "x (mm)";
-    v.y_label = "y (mm)";
-    v.z_label = "z (mm)";
-    const auto& surf = run.mc.surface;
-    const double R = surf.aperture;
-    for (int ring = 1; ring <= 10; ++ring) {
-      plot::Polyline3 l;
-      const double r = R * ring / 10.0;
-      for (int k = 0; k <= 120; ++k) {
-        const double a = 2 * std::numbers::pi * k / 120.0;
-        l.x.push_back(r * std::cos(a));
-        l.y.push_back(r * std::sin(a));
-        l.z.push_back(mc_::height(surf, l.x.back(), l.y.back()));
-      }
-      v.lines.push_back(std::move(l));
-    }
-    for (int sp = 0; sp < 24; ++sp) {
-      plot::Polyline3 l;
-      const double a = 2 * std::numbers::pi * sp / 24.0;
-      for (int k = 0; k <= 40; ++k) {
-        const double r = R * k / 40.0;
-        l.x.push_back(r * std::cos(a));
-        l.y.push_back(r * std::sin(a));
-        l.z.push_back(mc_::height(surf, l.x.back(), l.y.back()));
-      }
-      v.lines.push_back(std::move(l));
-    }
-    plot::Polyline3 path;
-    path.highlight = true;
-    path.x = col([](const mc_::Sample& s) { return s.tool.p_tip.x(); });
-    path.y = col([](const mc_::Sample& s) { return s.tool.p_tip.y(); });
-    path.z = col([](const mc_::Sample& s) { return s.tool.p_tip.z(); });
-    v.lines.push_back(std::move(path));
-    plot::view3d_figure(dir.path(prefix + "surface_path.png"), v);
-    figures.push_back("surface_path.png");
-  }
-  // (c) plan projection of the tool tip and the platform centre.
-  {
-    plot::Panel p;
-    p.title = "Plan projection (" + title_case + ")";
-    p.x_label = "x (mm)";
-    p.y_label = "y (mm)";
-    p.equal_aspect = true;
-    p.series.push_back({"tool tip", col([](const mc_::Sample& s) { return s.tool.p_tip.x(); }),
-                        col([](const mc_::Sample& s) { return s.tool.p_tip.y(); })});
-    p.series.push_back({"platform centre", col([](const mc_::Sample& s) { return s.x(0); }),
-                        col([](const mc_::Sample& s) { return s.x(1); })});
-    plot::line_figure(dir.path(prefix + "path_plan.png"), {p}, 900, 900);
-    figures.push_back("path_plan.png");
-  }
-  // (d) z against time.
-  {
-    plot::Panel a, b;
-    a.title = "Tool-tip height (" + title_case + ")";
-    a.x_label = "t (s)";
-    a.y_label = "tcp z (mm)";
-    a.series.push_back({"tool tip z", t, col([](const mc_::Sample& s) { return s.tool.p_tip.z(); })});
-    b.title = "Platform height";
-    b.x_label = "t (s)";
-    b.y_label = "platform z (mm)";
-    b.series.push_back({"platform z", t, col([](const mc_::Sample& s) { return s.x(2); })});
-    plot::line_figure(dir.path(prefix + "z_time.png"), {a, b});
-    figures.push_back("z_time.png");
-  }
-  // Actuator efforts.
-  {
-    plot::Panel a, b;
-    a.title = "Screw forces (" + title_case + ")";
-    a.x_label = "t (s)";
-    a.y_label = "force (N)";
-    for (int i = 0; i < 3; ++i)
-      a.series.push_back({mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.tau.total(i); })});
-    b.title = "Head motor torques";
-    b.x_label = "t (s)";
-    b.y_label = "torque (N m)";
-    for (int i = 3; i < 5; ++i)
-      b.series.push_back(
-          {mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.tau.total(i) * kNmm_to_Nm; })});
-    plot::line_figure(dir.path(prefix + "efforts.png"), {a, b});
-    figures.push_back("efforts.png");
-  }
-  // Split of the screw-1 force and of the A torque.
-  {
-    std::vector<plot::Panel> panels;
-    const char* part_label[4] = {"gravity", "inertial", "Coriolis", "cutting"};
-    for (int i : {0, 4}) {
-      plot::Panel p;
-      p.title = fmt::format("Parts of {} ({})", mc_::effort_name(i), title_case);
-      p.x_label = "t (s)";
-      p.y_label = i < 3 ? "force (N)" : "torque (N m)";
-      for (int q = 0; q < 4; ++q)
-        p.series.push_back(
-            {part_label[q], t, col([&, i, q](const mc_::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
-      panels.push_back(std::move(p));
-    }
-    plot::line_figure(dir.path(prefix + "effort_split.png"), panels);
-    figures.push_back("effort_split.png");
-  }
-  // Coupling against time: screw-screw, screw-head and C-A entries, and the coupling force.
-  {
-    plot::Panel a, b, c;
-    a.title = "Normalised inertia coupling |M_ij|/sqrt(M_ii M_jj), screw-screw (" + title_case + ")";
-    b.title = "Normalised inertia coupling, screw-head and C-A";
-    for (auto* p : {&a, &b}) {
-      p->x_label = "t (s)";
-      p->y_label = "coupling (1)";
-    }
-    c.title = "Coupling force sum_(j!=i) M_ij q''_j on the screws";
-    c.x_label = "t (s)";
-    c.y_label = "force (N)";
-    for (int i = 0; i < 5; ++i)
-      for (int j = i + 1; j < 5; ++j)
-        (j < 3 ? a : b).series.push_back({pair_name(i, j), t, col([i, j](const mc_::Sample& s) {
-                                            return s.coupling(i, j);
-                                          })});
-    for (int i = 0; i < 3; ++i)
-      c.series.push_back({mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.cross_force(i); })});
-    plot::line_figure(dir.path(prefix + "coupling.png"), {a, b, c});
-    figures.push_back("coupling.png");
-  }
-  return figures;
+  Figures f{dir, prefix, run, {}, fmt::format("3PTT-2R, case {}", run.mc.name)};
+  f.t = f.col([](const mc_::Sample& s) { return s.path.t; });
+  return {surface_path_figure(f), path_plan_figure(f), z_time_figure(f),
+          efforts_figure(f),      effort_split_figure(f), coupling_figure(f)};
 }
 
 }  // namespace pkm::cli

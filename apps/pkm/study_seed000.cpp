@@ -85,29 +85,22 @@ std::string vec_row(const Vec6& v) {
   return s;
 }
 
-void run_seed000(const std::string& out_dir, const std::vector<std::string>& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::StagedDir out(out_dir);
-  const up::Model model = up::Model::table1();
-  nlohmann::json J;
-  J["source"] = "seed 000: Rao, Xu, Chen, Elastostatic stiffness modeling and performance analysis of 2-UPR-PRU parallel "
-                "manipulator, Trans. CSAM 52(11), 2021";
-  J["units"] = {{"deformation", "[dx dy dz] mm, [rx ry rz] rad, at the platform origin o, fixed frame O-xyz"},
-                {"compliance", "6x6 at o: mm/N, 1/N, rad/(N*mm)"},
-                {"vsi", "1/(N*mm)"},
-                {"wrench", "[Fx Fy Fz] N, [Mx My Mz] N*mm at o"}};
-  std::string md;
-  md += "# Seed 000 reproduced: elastostatic stiffness of the 2-UPR-PRU\n\n";
-  md += "Model: screw theory + strain energy (seed 000, eqs. 4-22), Table 1 parameters (l1 = 135, l2 = 400, l3 = 172.5, "
-        "l = 550 mm; solid rods d = 100 mm; E = 210 GPa, G = 80 GPa; shear area = A). Units: mm, N, N*mm, rad; the "
-        "paper's 1 N*m moments are 1000 N*mm. The PRU constraint force acts along y through A3 (seed-000 note 4); "
-        "Table 3 prints the case-3 dz exponent as e-3; it is read as e-4, as eq. 23 gives (checked below).\n\n";
+// What the Table 3 section tells the later ones: the worst relative errors against the paper's
+// theory (cases 1-2, case 3) and the sentence on the printed digits.
+struct Table3Result {
+  double worst12 = 0, worst3 = 0;
+  std::string digits_sentence;
+};
 
-  // ---- Table 3 ----
+// Table 3: the deformation of o in the paper's three cases, pkm against the paper's theory and
+// ANSYS rows (and cases 1-2 against every printed digit).
+Table3Result reproduce_table3(const up::Model& model, std::string& md, nlohmann::json& J) {
+  Table3Result res;
   md += "## Table 3: deformation of o\n\n";
   md += "| case | row | dx (mm) | dy (mm) | dz (mm) | rx (rad) | ry (rad) | rz (rad) |\n|---|---|---|---|---|---|---|---|\n";
   nlohmann::json jt = nlohmann::json::array();
-  double worst12 = 0, worst3 = 0;
+  double& worst12 = res.worst12;
+  double& worst3 = res.worst3;
   // cases 1-2 against the printed digits: non-zero entries that match every printed digit,
   // and the largest printed-zero entry relative to its row's largest entry
   int digits_match = 0, digits_total = 0;
@@ -156,7 +149,7 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
   J["table3"] = jt;
   md += fmt::format("\nWorst relative error against the paper's theory: cases 1-2 {:.4f} %, case 3 {:.4f} %.\n\n",
                     100 * worst12, 100 * worst3);
-  const std::string digits_sentence =
+  res.digits_sentence =
       digits_match == digits_total
           ? fmt::format("cases 1 and 2 match every printed digit ({} non-zero entries; the printed zeros are at most "
                         "{:.1e} of their row's largest entry)",
@@ -164,13 +157,18 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
           : fmt::format("cases 1 and 2: {} of {} non-zero entries match every printed digit, worst relative "
                         "difference {:.4f} %",
                         digits_match, digits_total, 100 * worst12);
-  md += "Cases 1 and 2 to the printed digits: " + digits_sentence + ".\n\n";
+  md += "Cases 1 and 2 to the printed digits: " + res.digits_sentence + ".\n\n";
   J["table3_cases12_printed_digits"] = {{"entries", digits_total},
                                         {"matching", digits_match},
                                         {"printed_zero_max_rel", zero_worst12}};
 
-  // ---- finite-element check (CalculiX), issue 4 ----
-  const bool with_solid = std::find(options.begin(), options.end(), "solid") != options.end();
+  return res;
+}
+
+// The finite-element check (CalculiX, issue 4) of the three cases: beam model, and the solid
+// model with --solid; decks and solver output under fe/.
+void reproduce_fe_check(const up::Model& model, io::StagedDir& out, bool with_solid, std::string& md,
+                        nlohmann::json& J) {
   fmt::print(stderr, "seed000: finite-element check of the three cases with CalculiX ({})...\n",
              with_solid ? "beam and solid models" : "beam model");
   const auto fe_rows = seed000_table3_rows(model, out.path("fe"), with_solid);
@@ -200,8 +198,11 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
   }
   md += with_solid ? "\n" : "\nThe solid model runs with `pkm reproduce seed000 --solid` (minutes).\n\n";
   J["finite_element"] = jfe;
+}
 
-  // ---- eq. 23 ----
+// Eq. 23 (and 24): the case-3 compliance at o against the paper's theory and ANSYS matrices,
+// and the paper's eq. 23 against its own Table 3. Returns the worst relative entry against eq. 23.
+double reproduce_eq23(const up::Model& model, const std::string& digits_sentence, std::string& md, nlohmann::json& J) {
   const auto c3 = up::seed000::cases()[2];
   const auto k3 = up::inverse_kinematics_checked(model, c3.pose);
   const auto r3 = stiffness::evaluate(up::limbs(model, k3), k3.o, c3.wrench);
@@ -245,7 +246,13 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
                {"rel_error_vs_eq24", io::to_json(E24)},
                {"max_abs_rel_error_vs_eq23", E23.cwiseAbs().maxCoeff()}};
 
-  // ---- VSI maps, Figs. 6 and 7 ----
+  return E23.cwiseAbs().maxCoeff();
+}
+
+// The VSI maps of Figs. 6 and 7 (201 x 201 poses at three heights, each wrench): figures, CSV
+// files and the facts of each map. Returns the facts per figure and height (results.json's
+// "vsi_maps").
+nlohmann::json reproduce_vsi_maps(io::StagedDir& out, std::string& md) {
   md += "## VSI maps (Figs. 6 and 7)\n\nkappa = 1/(W^T K^-1 W) in 1/(N*mm) over beta, gamma in [-40, 40] deg "
         "(201 x 201 poses, 0.4 deg steps) at z_o = 300, 350, 400 mm; colour on a log scale.\n\n";
   struct Fig {
@@ -302,9 +309,13 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
     jm[f.name] = jz;
     md += "\n";
   }
-  J["vsi_maps"] = jm;
-  // The paper's statements (Sec. 3), checked against the maps just computed.
-  // Each line: the paper's claim, what the maps give, and whether they agree (computed).
+  return jm;
+}
+
+// The paper's statements (Sec. 3), checked against the maps just computed (`jm`, as
+// reproduce_vsi_maps returns it). Each line: the paper's claim, what the maps give, and whether
+// they agree (computed).
+void check_paper_statements(const nlohmann::json& jm, std::string& md) {
   auto at = [&](const char* fig, std::size_t z, const char* key) { return jm[fig][z][key].get<double>(); };
   auto verdict = [](bool ok) { return ok ? "agrees" : "does not agree"; };
   auto trend = [&](const char* fig, const char* key) {
@@ -349,6 +360,32 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
                     "gamma = {:.1f} deg (the PRU link's reach limit lies toward |beta| = 40 deg, seed-000 notes 8-9).\n\n",
                     decades6, fmt_num(at("fig6_fz", 2, "vsi_max")), fmt_num(at("fig6_fz", 2, "vsi_min")),
                     at("fig6_fz", 2, "beta_deg_at_min"), at("fig6_fz", 2, "gamma_deg_at_min"));
+}
+
+void run_seed000(const std::string& out_dir, const std::vector<std::string>& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::StagedDir out(out_dir);
+  const up::Model model = up::Model::table1();
+  nlohmann::json J;
+  J["source"] = "seed 000: Rao, Xu, Chen, Elastostatic stiffness modeling and performance analysis of 2-UPR-PRU parallel "
+                "manipulator, Trans. CSAM 52(11), 2021";
+  J["units"] = {{"deformation", "[dx dy dz] mm, [rx ry rz] rad, at the platform origin o, fixed frame O-xyz"},
+                {"compliance", "6x6 at o: mm/N, 1/N, rad/(N*mm)"},
+                {"vsi", "1/(N*mm)"},
+                {"wrench", "[Fx Fy Fz] N, [Mx My Mz] N*mm at o"}};
+  std::string md;
+  md += "# Seed 000 reproduced: elastostatic stiffness of the 2-UPR-PRU\n\n";
+  md += "Model: screw theory + strain energy (seed 000, eqs. 4-22), Table 1 parameters (l1 = 135, l2 = 400, l3 = 172.5, "
+        "l = 550 mm; solid rods d = 100 mm; E = 210 GPa, G = 80 GPa; shear area = A). Units: mm, N, N*mm, rad; the "
+        "paper's 1 N*m moments are 1000 N*mm. The PRU constraint force acts along y through A3 (seed-000 note 4); "
+        "Table 3 prints the case-3 dz exponent as e-3; it is read as e-4, as eq. 23 gives (checked below).\n\n";
+
+  const Table3Result t3 = reproduce_table3(model, md, J);
+  const bool with_solid = std::find(options.begin(), options.end(), "solid") != options.end();
+  reproduce_fe_check(model, out, with_solid, md, J);
+  const double eq23_worst = reproduce_eq23(model, t3.digits_sentence, md, J);
+  J["vsi_maps"] = reproduce_vsi_maps(out, md);
+  check_paper_statements(J["vsi_maps"], md);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   md += fmt::format("Generated by `pkm reproduce seed000` in {:.1f} s. Numbers: `results.json`.\n", secs);
   out.write("report.md", md);
@@ -356,8 +393,9 @@ void run_seed000(const std::string& out_dir, const std::vector<std::string>& opt
   out.commit();
   fmt::print("seed000: wrote {} (report.md, results.json, {} figures) in {:.1f} s; Table 3 worst error cases 1-2 "
              "{:.4f} %, case 3 {:.3f} %; eq. 23 worst entry {:.3f} %\n",
-             out_dir, 8, secs, 100 * worst12, 100 * worst3, 100 * E23.cwiseAbs().maxCoeff());
+             out_dir, 8, secs, 100 * t3.worst12, 100 * t3.worst3, 100 * eq23_worst);
 }
+
 
 const StudyRegistrar reg({"seed000", "2-UPR-PRU elastostatic stiffness: Table 3, eq. 23, VSI maps (Figs. 6, 7)",
                           run_seed000});

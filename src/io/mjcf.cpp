@@ -85,6 +85,108 @@ std::string mjcf_joint_name(const mech::Joint& j, int freedom) {
 
 std::string mjcf_body_name(const std::string& limb, const mech::Joint& j) { return limb + "/" + j.name; }
 
+namespace {
+
+/// The bodies of one limb, nested base to platform side (one body a joint, named limb/joint, its
+/// inertial from the joint's `body`); the last one is welded to the platform.
+/// `L` is the machine's size (mm), `radius` the visual size (m).
+void write_limb(std::string& x, const mech::Machine& m, const mech::Limb& limb, const MjcfOptions& o, double L,
+                double radius) {
+  auto out = std::back_inserter(x);
+  int depth = 0;
+  Vec3 prev = limb.joints.front().has_point() ? limb.joints.front().at : m.home.head<3>();
+  for (const auto& J : limb.joints) {
+    const Vec3 here = J.has_point() ? J.at : prev;
+    fmt::format_to(out, "{}<body name=\"{}\">\n", std::string(4 + 2 * depth, ' '), esc(mjcf_body_name(limb.name, J)));
+    const std::string ind(6 + 2 * depth, ' ');
+    fmt::format_to(out, "{}{}\n", ind, joints_of(J));
+    fmt::format_to(out, "{}{}\n", ind, inertial(J.body, here, o));
+    if (o.visuals) {
+      fmt::format_to(out, "{}<geom type=\"sphere\" size=\"{:.6g}\" pos=\"{}\" mass=\"0\"/>\n", ind, radius, v3(here * kM));
+      if (has_mass(J.body) && (J.body->com - here).norm() > 1e-9 * L)
+        fmt::format_to(out, "{}<geom type=\"capsule\" size=\"{:.6g}\" fromto=\"{} {}\" mass=\"0\"/>\n", ind, 0.5 * radius,
+                       v3(here * kM), v3((2 * J.body->com - here) * kM));
+    }
+    prev = here;
+    ++depth;
+  }
+  for (int d = depth - 1; d >= 0; --d) fmt::format_to(out, "{}</body>\n", std::string(4 + 2 * d, ' '));
+}
+
+/// The platform (a free body) with the head's serial chain on it, down to the tool site.
+void write_platform(std::string& x, const mech::Machine& m, const MjcfOptions& o, double radius) {
+  auto out = std::back_inserter(x);
+  x += "    <body name=\"platform\">\n      <freejoint name=\"platform\"/>\n";
+  fmt::format_to(out, "      {}\n", inertial(m.platform_body, m.home.head<3>(), o));
+  if (o.visuals)
+    fmt::format_to(out, "      <geom type=\"sphere\" size=\"{:.6g}\" pos=\"{}\" mass=\"0\" rgba=\"0.8 0.5 0.3 1\"/>\n", 2 * radius,
+                   v3(m.home.head<3>() * kM));
+  int depth = 0;
+  for (const auto& J : m.head.joints) {
+    fmt::format_to(out, "{}<body name=\"{}\">\n", std::string(6 + 2 * depth, ' '), esc(mjcf_body_name("head", J)));
+    const std::string ind(8 + 2 * depth, ' ');
+    fmt::format_to(out, "{}{}\n", ind, joints_of(J));
+    fmt::format_to(out, "{}{}\n", ind, inertial(J.body, J.at, o));
+    ++depth;
+  }
+  const Vec3 tip = m.head.present() ? m.head.tool : Vec3(m.home.head<3>() + mech::platform_rotation(m, m.home.tail<3>()) * m.point);
+  fmt::format_to(out, "{}<site name=\"tool\" pos=\"{}\" size=\"{:.6g}\"/>\n", std::string(6 + 2 * depth, ' '), v3(tip * kM), radius);
+  for (int d = depth - 1; d >= 0; --d) fmt::format_to(out, "{}</body>\n", std::string(6 + 2 * d, ' '));
+  x += "    </body>\n";
+}
+
+/// The loop closures (each limb's last body welded to the platform) and a motor on each actuated
+/// joint and each head joint.
+void write_constraints_and_motors(std::string& x, const mech::Machine& m) {
+  auto out = std::back_inserter(x);
+  x += "  <equality>\n";
+  for (const auto& limb : m.limbs)
+    fmt::format_to(out, "    <weld body1=\"{}\" body2=\"platform\"/>\n", esc(mjcf_body_name(limb.name, limb.joints.back())));
+  x += "  </equality>\n  <actuator>\n";
+  for (const auto& limb : m.limbs)
+    if (limb.actuated >= 0) {
+      const auto& J = limb.joints[static_cast<std::size_t>(limb.actuated)];
+      fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
+    }
+  for (const auto& J : m.head.joints) fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
+  x += "  </actuator>\n";
+}
+
+/// MuJoCo's qpos at the task coordinates `task`: the tree's joints in the order written (a ball
+/// joint as a quaternion, slides in m), then the platform's free joint (its motion from home),
+/// then the head.
+std::string reference_qpos(const mech::Machine& m, const std::vector<double>& task) {
+  const mech::PoseData d = mech::solve_pose(m, task);
+  std::string q;
+  auto add = [&](double v) { fmt::format_to(std::back_inserter(q), "{}{:.17g}", q.empty() ? "" : " ", v); };
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    std::size_t f = 0;
+    for (const auto& J : m.limbs[i].joints) {
+      const double* v = &d.q[i][f];
+      if (J.type == mech::JointType::S) {
+        const Vec3 sv(v[0], v[1], v[2]);
+        const Eigen::Quaterniond qq(sv.norm() > 0 ? Mat3(Eigen::AngleAxisd(sv.norm(), sv.normalized())) : Mat3::Identity());
+        add(qq.w()), add(qq.x()), add(qq.y()), add(qq.z());
+      } else {
+        for (int k = 0; k < mech::freedoms(J.type); ++k) {
+          const bool slide = J.type == mech::JointType::P || (J.type == mech::JointType::C && k == 1);
+          add(v[k] * (slide ? kM : 1.0));
+        }
+      }
+      f += static_cast<std::size_t>(mech::freedoms(J.type));
+    }
+  }
+  const Mat3 R = d.R * mech::platform_rotation(m, m.home.tail<3>()).transpose();  // the platform's motion from home
+  const Vec3 t = d.p - R * m.home.head<3>();
+  const Eigen::Quaterniond qp(R);
+  add(t.x() * kM), add(t.y() * kM), add(t.z() * kM), add(qp.w()), add(qp.x()), add(qp.y()), add(qp.z());
+  for (std::size_t j = 0; j < m.head.joints.size(); ++j)
+    add(d.head[j] * (m.head.joints[j].type == mech::JointType::P ? kM : 1.0));
+  return q;
+}
+
+}  // namespace
+
 std::string to_mjcf(const mech::Machine& m, const MjcfOptions& o) {
   require(o.point_inertia > 0 && std::isfinite(o.point_inertia), "MJCF point_inertia must be finite and > 0 (kg m^2)");
   require(o.point_mass > 0 && std::isfinite(o.point_mass), "MJCF point_mass must be finite and > 0 (kg)");
@@ -108,82 +210,13 @@ std::string to_mjcf(const mech::Machine& m, const MjcfOptions& o) {
   x += "  <default><geom contype=\"0\" conaffinity=\"0\" rgba=\"0.6 0.65 0.75 1\"/></default>\n";
   x += "  <worldbody>\n";
   fmt::format_to(out, "    <light pos=\"0 0 {:.6g}\" dir=\"0 0 -1\"/>\n", 4 * L * kM);
-  for (const auto& limb : m.limbs) {
-    int depth = 0;
-    Vec3 prev = limb.joints.front().has_point() ? limb.joints.front().at : m.home.head<3>();
-    for (const auto& J : limb.joints) {
-      const Vec3 here = J.has_point() ? J.at : prev;
-      fmt::format_to(out, "{}<body name=\"{}\">\n", std::string(4 + 2 * depth, ' '), esc(mjcf_body_name(limb.name, J)));
-      const std::string ind(6 + 2 * depth, ' ');
-      fmt::format_to(out, "{}{}\n", ind, joints_of(J));
-      fmt::format_to(out, "{}{}\n", ind, inertial(J.body, here, o));
-      if (o.visuals) {
-        fmt::format_to(out, "{}<geom type=\"sphere\" size=\"{:.6g}\" pos=\"{}\" mass=\"0\"/>\n", ind, radius, v3(here * kM));
-        if (has_mass(J.body) && (J.body->com - here).norm() > 1e-9 * L)
-          fmt::format_to(out, "{}<geom type=\"capsule\" size=\"{:.6g}\" fromto=\"{} {}\" mass=\"0\"/>\n", ind, 0.5 * radius,
-                         v3(here * kM), v3((2 * J.body->com - here) * kM));
-      }
-      prev = here;
-      ++depth;
-    }
-    for (int d = depth - 1; d >= 0; --d) fmt::format_to(out, "{}</body>\n", std::string(4 + 2 * d, ' '));
-  }
-  x += "    <body name=\"platform\">\n      <freejoint name=\"platform\"/>\n";
-  fmt::format_to(out, "      {}\n", inertial(m.platform_body, m.home.head<3>(), o));
-  if (o.visuals)
-    fmt::format_to(out, "      <geom type=\"sphere\" size=\"{:.6g}\" pos=\"{}\" mass=\"0\" rgba=\"0.8 0.5 0.3 1\"/>\n", 2 * radius,
-                   v3(m.home.head<3>() * kM));
-  int depth = 0;
-  for (const auto& J : m.head.joints) {
-    fmt::format_to(out, "{}<body name=\"{}\">\n", std::string(6 + 2 * depth, ' '), esc(mjcf_body_name("head", J)));
-    const std::string ind(8 + 2 * depth, ' ');
-    fmt::format_to(out, "{}{}\n", ind, joints_of(J));
-    fmt::format_to(out, "{}{}\n", ind, inertial(J.body, J.at, o));
-    ++depth;
-  }
-  const Vec3 tip = m.head.present() ? m.head.tool : Vec3(m.home.head<3>() + mech::platform_rotation(m, m.home.tail<3>()) * m.point);
-  fmt::format_to(out, "{}<site name=\"tool\" pos=\"{}\" size=\"{:.6g}\"/>\n", std::string(6 + 2 * depth, ' '), v3(tip * kM), radius);
-  for (int d = depth - 1; d >= 0; --d) fmt::format_to(out, "{}</body>\n", std::string(6 + 2 * d, ' '));
-  x += "    </body>\n  </worldbody>\n  <equality>\n";
-  for (const auto& limb : m.limbs)
-    fmt::format_to(out, "    <weld body1=\"{}\" body2=\"platform\"/>\n", esc(mjcf_body_name(limb.name, limb.joints.back())));
-  x += "  </equality>\n  <actuator>\n";
-  for (const auto& limb : m.limbs)
-    if (limb.actuated >= 0) {
-      const auto& J = limb.joints[static_cast<std::size_t>(limb.actuated)];
-      fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
-    }
-  for (const auto& J : m.head.joints) fmt::format_to(out, "    <motor name=\"{0}\" joint=\"{0}\" gear=\"1\"/>\n", esc(J.name));
-  x += "  </actuator>\n";
-  if (!o.keyframe.empty()) {  // MuJoCo's qpos at the pose: the tree's joints in the order written
-    const mech::PoseData d = mech::solve_pose(m, o.keyframe);
-    std::string q;
-    auto add = [&](double v) { fmt::format_to(std::back_inserter(q), "{}{:.17g}", q.empty() ? "" : " ", v); };
-    for (std::size_t i = 0; i < m.limbs.size(); ++i) {
-      std::size_t f = 0;
-      for (const auto& J : m.limbs[i].joints) {
-        const double* v = &d.q[i][f];
-        if (J.type == mech::JointType::S) {
-          const Vec3 sv(v[0], v[1], v[2]);
-          const Eigen::Quaterniond qq(sv.norm() > 0 ? Mat3(Eigen::AngleAxisd(sv.norm(), sv.normalized())) : Mat3::Identity());
-          add(qq.w()), add(qq.x()), add(qq.y()), add(qq.z());
-        } else {
-          for (int k = 0; k < mech::freedoms(J.type); ++k) {
-            const bool slide = J.type == mech::JointType::P || (J.type == mech::JointType::C && k == 1);
-            add(v[k] * (slide ? kM : 1.0));
-          }
-        }
-        f += static_cast<std::size_t>(mech::freedoms(J.type));
-      }
-    }
-    const Mat3 R = d.R * mech::platform_rotation(m, m.home.tail<3>()).transpose();  // the platform's motion from home
-    const Vec3 t = d.p - R * m.home.head<3>();
-    const Eigen::Quaterniond qp(R);
-    add(t.x() * kM), add(t.y() * kM), add(t.z() * kM), add(qp.w()), add(qp.x()), add(qp.y()), add(qp.z());
-    for (std::size_t j = 0; j < m.head.joints.size(); ++j)
-      add(d.head[j] * (m.head.joints[j].type == mech::JointType::P ? kM : 1.0));
-    fmt::format_to(out, "  <keyframe>\n    <key name=\"reference\" qpos=\"{}\"/>\n  </keyframe>\n", q);
-  }
+  for (const auto& limb : m.limbs) write_limb(x, m, limb, o, L, radius);
+  write_platform(x, m, o, radius);
+  x += "  </worldbody>\n";
+  write_constraints_and_motors(x, m);
+  if (!o.keyframe.empty())
+    fmt::format_to(out, "  <keyframe>\n    <key name=\"reference\" qpos=\"{}\"/>\n  </keyframe>\n",
+                   reference_qpos(m, o.keyframe));
   x += "</mujoco>\n";
   return x;
 }
