@@ -41,6 +41,9 @@ struct Cell {
   PoseStatus status = PoseStatus::ok;
 };
 
+// long-function: a command's steps in the order they run (flags, budget, the parallel sweep, then
+// every output form, figures and the summary from the same cells), sharing the validated flags and
+// the staging folder; left whole in issue 15 (a candidate for the split run_seed000 got).
 void run(const Options& o) {
   require_folder_name(o.out);
   MachineArgs margs = o.machine;

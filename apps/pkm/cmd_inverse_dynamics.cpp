@@ -138,6 +138,9 @@ struct Result {
   std::string message;
 };
 
+// long-function: a command's steps in the order they run (the states file checked, chunked
+// parallel evaluation, the table in every format), sharing the validated flags and the output
+// writer; left whole in issue 15.
 void run(const Options& o) {
   const auto resolved = resolve_machine(o.machine);
   const mech::Machine& m = resolved.machine;

@@ -112,6 +112,9 @@ void report_masses(const mechanism::Machine& m) {
              mass / units::kg, drives, drives == 1 ? "" : "s", g.x(), g.y(), g.z());
 }
 
+// long-function: the check report of one machine, printed in order (name, parameters, coordinates,
+// task, mobility, home, limbs, stiffness at home, drawing); left whole in issue 15, whose item 3
+// changes how it prints actuator values.
 void run(const Options& o) {
   const auto r = resolve_machine(o.machine);
   const auto& m = r.machine;

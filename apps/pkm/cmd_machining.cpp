@@ -33,6 +33,8 @@ struct Options {
 };
 
 /// Any machine with masses: the generic path.
+/// long-function: the generic machining run's steps in order (machine checks, the path, simulation,
+/// table, summary, figures) over one staging folder; left whole in issue 15.
 void run_any(const Options& o, const machines::Resolved& r, const machining::MachiningCase& mc) {
   const auto& m = r.machine;
   const Vec3 origin = o.origin.empty() ? Vec3::Zero() : Vec3(parse_list("--origin", o.origin, 3).data());

@@ -28,6 +28,9 @@ struct Options {
   bool force = false;
 };
 
+// long-function: a command's steps in the order they run (the grid flags or the 2-UPR-PRU's older
+// ones turned into one request, budget, maps, summary); left whole in issue 15, whose items 2-3
+// change its flags.
 void run(const Options& o) {
   require_folder_name(o.out);
   const bool legacy = !o.z_list.empty() || !o.beta.empty() || !o.gamma.empty();

@@ -48,6 +48,9 @@ std::string g(double v, int digits = 4) {
   return fmt::format("{:.{}g}", v, digits);
 }
 
+// long-function: one table of the report, a row a line (row(label, value of a run)), then the
+// comparison with the reference note; splitting it would scatter one table; left whole in issue
+// 15, whose items 2-3 edit this file.
 void run_study(const std::string& out_dir, const std::vector<std::string>& options) {
   for (const auto& o : options)
     if (!o.empty()) fmt::print(stderr, "pkm reproduce seed001: option '{}' has no effect on this study\n", o);

@@ -76,6 +76,8 @@ std::vector<std::size_t> spread(std::size_t nl, std::size_t n) {
 
 }  // namespace
 
+// long-function: one loop over the layers that computes each layer's map and writes its CSV,
+// figure and summary row, then the whole-grid forms from the same maps; left whole in issue 15.
 std::vector<VsiMapSummary> write_vsi_maps(io::StagedDir& out, const VsiMapRequest& req,
                                           std::vector<workspace::Map2D>* maps_out) {
   require(req.machine != nullptr, "vsi map: no machine");

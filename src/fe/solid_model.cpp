@@ -205,6 +205,9 @@ struct Face {
 
 }  // namespace
 
+// long-function: checks the limbs, then meshes each rod and joins rods, junctions, springs and the
+// platform into one deck over node and element numbers that every part shares; left whole in
+// issue 15.
 SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, const SolidOptions& opt,
                      const fs::path& dir) {
   require(!limbs.empty(), "fe: the machine has no limbs");

@@ -163,6 +163,8 @@ mechanism::JointLimits read_limits(Format1Reader& r, const YAML::Node& node, con
 
 }  // namespace
 
+// long-function: reads one joint's keys in the format's order (docs/machine-format.md), each with
+// its own message; the checks between keys need the ones read before.
 Joint read_joint(Format1Reader& r, const YAML::Node& node, const std::string& list_where, std::size_t index, bool head,
                  bool* point_ok) {
   bool ok_point = false;

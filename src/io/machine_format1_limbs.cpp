@@ -93,6 +93,8 @@ struct SectionRead {
 /// (oriented by y), each with optional shear_area (both shear directions) or, when oriented,
 /// shear_area_y and shear_area_z. In the beam's frame (beam z along the segment, beam x the
 /// section's y, beam y its z): Ix = Iy of the file, Iy = Iz, Asx = shear_area_y, Asy = shear_area_z.
+/// long-function: the section forms of the format in one table-like dispatch (each form's keys, its
+/// derived values and its messages side by side).
 std::optional<SectionRead> read_section(Format1Reader& r, const YAML::Node& node, const std::string& where) {
   if (!node.IsMap()) {
     r.problem(node, fmt::format("'{}' must be {}", where, kSectionKinds));

@@ -50,6 +50,8 @@ void normals(const Vec3& u, Vec3& t1, Vec3& t2) {
 
 }  // namespace
 
+// long-function: one inverse of the tool pose: Newton on the pose, then rates and accelerations
+// from the same Jacobian factorisation and preferred-value projection.
 PoseStatus tool_inverse(const mech::Machine& m, const dyn::MachineModel& model, const Vec3& u_home, const ToolTarget& t,
                         mech::PoseData& d,
                         dyn::Workspace& ws, std::vector<double>& x, Eigen::VectorXd& x_dot, Eigen::VectorXd& x_ddot,

@@ -434,6 +434,9 @@ bool check_limits(const Machine& m, PoseData& d, const std::vector<double>& task
 
 }  // namespace
 
+// long-function: the closure's one path in order (checks, predictor, continuation with step
+// halving, fallback from home, limits, ranks) over one workspace whose continuation state every
+// step reads and writes.
 PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseData& d, const ClosureOptions& opt) {
   if (task.size() != m.task.size())
     throw InvalidInput(fmt::format("close_loops: {} task values given, machine {} has {} task coordinates",

@@ -124,6 +124,8 @@ void reset_rates(const Machine& m, const PoseData& d, Rates& r) {
   r.work = std::move(w);
 }
 
+// long-function: runs per trajectory point without allocating: the platform twist, the limbs'
+// twists and the least-squares solve share the preallocated workspace in one pass.
 void velocity_map(const Machine& m, const PoseData& d, Rates& r) {
   // messages built only on failure: this runs per trajectory point and must not allocate
   if (d.status != PoseStatus::ok) throw InvalidInput("velocity_map: the pose is not ok (" + d.message + ")");

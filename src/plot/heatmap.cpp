@@ -48,6 +48,8 @@ struct Stream {
 };
 }  // namespace
 
+// long-function: one PLplot page: colour range, margins, each panel with its invalid cells, colour
+// bar, all in the stream's state order.
 void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, const HeatmapStyle& style) {
   require(!panels.empty(), "heatmaps: no panel");
   for (const auto& p : panels)

@@ -101,6 +101,8 @@ std::vector<SlideTravel> slide_travels(const Machine& m) {
   return out;
 }
 
+// long-function: one pass over the limbs that places rails, joints, links and outlines into one
+// scene with their shared scale; left whole in issue 15.
 Scene machine_scene(const Machine& m, const PoseData& d, const std::string& title) {
   Scene s;
   s.title = title;

@@ -366,6 +366,8 @@ double text_width_px(const std::string& text, double char_px) {
   return units * kEmPerUnit * char_px;
 }
 
+// long-function: the page layout in the order its decisions depend on each other (captions, view
+// directions, panel boxes, obstacles, label placement); left whole in issue 15.
 SceneLayout layout_scene(const Scene& s, int width_px, int height_px) {
   validate(s, width_px, height_px);
   SceneLayout L;
@@ -531,6 +533,8 @@ void arrow(plstream& pls, const Vector2d& from, const Vector2d& to, double head_
   seg(pls, to, to - head_len * u - head_w * n);
 }
 
+// long-function: draws one view in PLplot's state order (window, fills, rails, lines, arrows,
+// glyphs, labels, triad); the stream's state runs through every step.
 void draw_view(plstream& pls, const Scene& s, const SceneLayout& L, int vi) {
   const SceneView& v = L.views[static_cast<std::size_t>(vi)];
   const double ch = L.char_px, W = L.width_px, H = L.height_px;

@@ -257,6 +257,10 @@ inline V load_clamped(const double* x, std::size_t j0, std::size_t n) {
 
 bool avx2_compiled() { return true; }
 
+// long-function: the AVX2 map kernel of one row: the lane blocks (8, then 4 columns), the mirrored
+// and direct passes share the per-row constants and the stored limb-1 arrays; split, the hot loop
+// would pass them through calls (tests/machines/upr_pru/test_vsi_lanes.cpp holds it equal to the
+// scalar kernel).
 void vsi_row_avx2(const Params& p, const Row& r, const double* gamma, const double* cg, const double* sg,
                   std::size_t nc, bool mirrored, double* scratch, double* value, PoseStatus* status) {
   V A[21];
