@@ -41,43 +41,37 @@ struct Cell {
   PoseStatus status = PoseStatus::ok;
 };
 
-// long-function: a command's steps in the order they run (flags, budget, the parallel sweep, then
-// every output form, figures and the summary from the same cells), sharing the validated flags and
-// the staging folder; left whole in issue 15 (a candidate for the split run_seed000 got).
-void run(const Options& o) {
-  require_folder_name(o.out);
-  MachineArgs margs = o.machine;
-  const auto r = resolve_machine(margs);
-  const mech::Machine& m = r.machine;
-  const dyn::MachineModel model = dyn::dynamics_model(m);
-  warn_gravity(m);
-  if (o.grid.size() != 2)
-    throw InvalidInput(fmt::format("--grid: give exactly two, e.g. --grid {}=FROM:TO:N --grid {}=FROM:TO:N (got {})",
-                                   m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b", o.grid.size()));
-  auto [a, av] = parse_grid(m, o.grid[0], margs.strict_ranges);
-  auto [b, bv] = parse_grid(m, o.grid[1], margs.strict_ranges);
-  if (a == b) throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(a)].name));
-  const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-  const std::vector<double> task = task_values(m, margs, {m.task[ia].name, m.task[ib].name});
-  // the same closure per pose as a generic VSI map: its estimate
-  machines::Resolved generic = r;
-  generic.accelerator.reset();
-  VsiMapRequest est;
-  est.machine = &generic;
-  est.outer_values = av;
-  est.inner_values = bv;
-  est.figures = !o.no_figures;
-  const io::Formats formats = io::parse_formats(o.format);
-  est.formats = formats;
-  check_map_budget(estimate_vsi_maps(est), o.force, "inertia-map");
-  install_interrupt_handlers();
-  io::StagedDir out(o.out);
-  const auto t0 = std::chrono::steady_clock::now();
+/// The map's grid: the machine, its two coordinates (task indices and values, internal units)
+/// and the values of every task coordinate (the two mapped ones overwritten per pose).
+struct Grid {
+  const mech::Machine& m;
+  const dyn::MachineModel& model;
+  std::size_t ia, ib;
+  const std::vector<double>& av;
+  const std::vector<double>& bv;
+  const std::vector<double>& task;
+};
 
+const char* drive_unit(const dyn::MachineModel& model, int q) {
+  return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg";
+}
+double drive_scale(const dyn::MachineModel& model, int q) {
+  return model.actuators[static_cast<std::size_t>(q)].angular ? units::kg_m2 : units::kg;
+}
+
+/// The parallel sweep (rows over threads, warm-started along each row): a cell a pose, row-major
+/// (av outer), and na drive inertias a cell (internal units). Throws Interrupted on SIGINT/SIGTERM.
+void sweep(const Grid& G, std::vector<Cell>& cells, std::vector<double>& drive) {
+  const mech::Machine& m = G.m;
+  const dyn::MachineModel& model = G.model;
+  const std::size_t ia = G.ia, ib = G.ib;
+  const std::vector<double>& av = G.av;
+  const std::vector<double>& bv = G.bv;
+  const std::vector<double>& task = G.task;
   const int k = model.k, na = static_cast<int>(model.actuators.size());
   const std::size_t nr = av.size(), nc = bv.size(), n = nr * nc;
-  std::vector<Cell> cells(n);
-  std::vector<double> drive(n * static_cast<std::size_t>(na), 0.0);  // internal units
+  cells.assign(n, Cell{});
+  drive.assign(n * static_cast<std::size_t>(na), 0.0);  // internal units
   const double L = mech::machine_size(m);
   const bool tty = stderr_is_tty();
   std::atomic<std::size_t> done{0};
@@ -143,7 +137,17 @@ void run(const Options& o) {
   }
   if (tty) fmt::print(stderr, "\n");
   throw_if_interrupted();
+}
 
+/// Refuses a map whose mass matrix overflowed at an ok pose (masses far too large).
+void check_finite(const Grid& G, const std::vector<Cell>& cells, const std::vector<double>& drive) {
+  const mech::Machine& m = G.m;
+  const dyn::MachineModel& model = G.model;
+  const std::size_t ia = G.ia, ib = G.ib;
+  const std::vector<double>& av = G.av;
+  const std::vector<double>& bv = G.bv;
+  const std::size_t nc = bv.size(), n = av.size() * nc;
+  const int na = static_cast<int>(model.actuators.size());
   for (std::size_t p = 0; p < n; ++p) {
     const Cell& c = cells[p];
     if (c.status != PoseStatus::ok) continue;
@@ -155,15 +159,29 @@ void run(const Options& o) {
                                      m.name, m.task[ia].name, av[p / nc] / task_scale(m, ia), task_unit(m, ia), m.task[ib].name,
                                      bv[p % nc] / task_scale(m, ib), task_unit(m, ib)));
   }
-  // what the map holds fixed (the other task coordinates), for the figure titles and the summary
+}
+
+/// What the map holds fixed (the other task coordinates), for the figure titles and the summary:
+/// ", name = value unit" each.
+std::string fixed_text(const Grid& G) {
+  const mech::Machine& m = G.m;
+  const std::vector<double>& task = G.task;
   std::string fixed;
   for (std::size_t t = 0; t < m.task.size(); ++t)
-    if (t != ia && t != ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
-  // CSV: grid columns, coupling, eigenvalues, drive inertias, status
-  const double sa = task_scale(m, ia), sb = task_scale(m, ib);
-  auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
-  auto drive_scale = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? units::kg_m2 : units::kg; };
-  // the grid in every requested form: coordinates, coupling, eigenvalues, drive inertias, status
+    if (t != G.ia && t != G.ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
+  return fixed;
+}
+
+/// The grid in every requested form: coordinates, coupling, eigenvalues, drive inertias, status.
+io::GridData inertia_grid(const Grid& G, const std::vector<Cell>& cells, const std::vector<double>& drive,
+                          const std::string& fixed, const std::string& origin) {
+  const mech::Machine& m = G.m;
+  const dyn::MachineModel& model = G.model;
+  const std::size_t ia = G.ia, ib = G.ib;
+  const std::vector<double>& av = G.av;
+  const std::vector<double>& bv = G.bv;
+  const std::size_t n = av.size() * bv.size();
+  const int na = static_cast<int>(model.actuators.size());
   io::GridData g;
   auto grid_axis = [&](std::size_t t, const std::vector<double>& v) {
     io::GridAxis x{m.task[t].name, task_unit(m, t), {}};
@@ -175,17 +193,90 @@ void run(const Options& o) {
   g.fields.push_back({"M_min_kg", "kg", "smallest eigenvalue of M(x), angular coordinates per machine size", {}});
   g.fields.push_back({"M_max_kg", "kg", "largest eigenvalue of M(x), angular coordinates per machine size", {}});
   for (int q = 0; q < na; ++q)
-    g.fields.push_back({fmt::format("{}_inertia_{}", model.actuators[static_cast<std::size_t>(q)].name, drive_unit(q)),
-                        drive_unit(q) == std::string("kg") ? "kg" : "kg*m^2",
+    g.fields.push_back({fmt::format("{}_inertia_{}", model.actuators[static_cast<std::size_t>(q)].name, drive_unit(model, q)),
+                        drive_unit(model, q) == std::string("kg") ? "kg" : "kg*m^2",
                         "inertia felt by the drive: diagonal entry of the actuator-space M_q", {}});
   for (auto& f : g.fields) f.values.assign(n, std::nan(""));
   g.status.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Cell& c = cells[p];
+    g.status[p] = static_cast<std::uint8_t>(c.status);
+    if (c.status != PoseStatus::ok) continue;
+    g.fields[0].values[p] = c.coupling;
+    g.fields[1].values[p] = c.eig_min / units::kg;
+    g.fields[2].values[p] = c.eig_max / units::kg;
+    for (int q = 0; q < na; ++q)
+      g.fields[3 + static_cast<std::size_t>(q)].values[p] =
+          drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(model, q);
+  }
+  g.attributes = {{"machine", m.name},
+                  {"machine_source", origin},
+                  {"pose", fixed.empty() ? "(none fixed)" : fixed.substr(2)},
+                  {"quantity", "dynamic coupling of M(x) (1), its extreme eigenvalues (kg), the inertia each drive "
+                               "feels (kg or kg*m^2), at rest"},
+                  {"software", "pkm " PKM_VERSION}};
+  return g;
+}
+
+/// coupling.png (the largest normalised coupling) and drive_inertia.png (the drives of the first
+/// actuator's kind, side by side on one scale).
+void draw_figures(const Grid& G, const std::vector<Cell>& cells, const std::vector<double>& drive,
+                  const std::string& fixed, io::StagedDir& out) {
+  const mech::Machine& m = G.m;
+  const dyn::MachineModel& model = G.model;
+  const std::size_t ia = G.ia, ib = G.ib;
+  const std::vector<double>& av = G.av;
+  const std::vector<double>& bv = G.bv;
+  const std::size_t n = av.size() * bv.size();
+  const int na = static_cast<int>(model.actuators.size());
+  const double sa = task_scale(m, ia), sb = task_scale(m, ib);
+  plot::HeatmapStyle st;
+  st.x_label = fmt::format("{} ({})", m.task[ia].name, task_unit(m, ia));
+  st.y_label = fmt::format("{} ({})", m.task[ib].name, task_unit(m, ib));
+  st.log_scale = false;
+  auto panel = [&](const std::string& title, auto value_of) {
+    plot::HeatmapPanel p;
+    p.title = title;
+    for (double v : av) p.x.push_back(v / sa);
+    for (double v : bv) p.y.push_back(v / sb);
+    for (std::size_t q = 0; q < n; ++q) {
+      p.value.push_back(cells[q].status == PoseStatus::ok ? value_of(q) : std::nan(""));
+      p.status.push_back(static_cast<std::uint8_t>(cells[q].status));
+    }
+    return p;
+  };
+  st.value_label = "largest normalised coupling |M_ij|/sqrt(M_ii M_jj)";
+  plot::heatmaps(out.path("coupling.png").string(), {panel(m.name + fixed, [&](std::size_t q) { return cells[q].coupling; })}, st);
+  // the drives of the first actuator's kind, side by side on one scale
+  std::vector<plot::HeatmapPanel> panels;
+  const bool angular = model.actuators.front().angular;
+  for (int q = 0; q < na; ++q) {
+    if (model.actuators[static_cast<std::size_t>(q)].angular != angular) continue;
+    panels.push_back(panel(model.actuators[static_cast<std::size_t>(q)].name, [&](std::size_t c) {
+      return drive[c * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(model, q);
+    }));
+  }
+  st.value_label = angular ? "inertia felt by the drive (kg m^2)" : "mass felt by the drive (kg)";
+  plot::heatmaps(out.path("drive_inertia.png").string(), panels, st);
+}
+
+/// The summary on stdout: the largest coupling and where, each drive's felt-inertia range, the
+/// statuses.
+void print_summary(const Grid& G, const std::string& origin, const std::vector<Cell>& cells,
+                   const std::vector<double>& drive, const std::string& fixed) {
+  const mech::Machine& m = G.m;
+  const dyn::MachineModel& model = G.model;
+  const std::size_t ia = G.ia, ib = G.ib;
+  const std::vector<double>& av = G.av;
+  const std::vector<double>& bv = G.bv;
+  const std::size_t nr = av.size(), nc = bv.size(), n = nr * nc;
+  const int na = static_cast<int>(model.actuators.size());
+  const double sa = task_scale(m, ia), sb = task_scale(m, ib);
   std::size_t n_ok = 0;
   double cmax = -1, cmin = 2;
   std::size_t at_max = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const Cell& c = cells[p];
-    g.status[p] = static_cast<std::uint8_t>(c.status);
     if (c.status != PoseStatus::ok) continue;
     ++n_ok;
     if (c.coupling > cmax) {
@@ -193,58 +284,8 @@ void run(const Options& o) {
       at_max = p;
     }
     cmin = std::min(cmin, c.coupling);
-    g.fields[0].values[p] = c.coupling;
-    g.fields[1].values[p] = c.eig_min / units::kg;
-    g.fields[2].values[p] = c.eig_max / units::kg;
-    for (int q = 0; q < na; ++q)
-      g.fields[3 + static_cast<std::size_t>(q)].values[p] =
-          drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q);
   }
-  g.attributes = {{"machine", m.name},
-                  {"machine_source", r.origin},
-                  {"pose", fixed.empty() ? "(none fixed)" : fixed.substr(2)},
-                  {"quantity", "dynamic coupling of M(x) (1), its extreme eigenvalues (kg), the inertia each drive "
-                               "feels (kg or kg*m^2), at rest"},
-                  {"software", "pkm " PKM_VERSION}};
-  io::write_grid(out.folder(), g, formats, "inertia", "inertia");
-
-  if (!o.no_figures) {
-    plot::HeatmapStyle st;
-    st.x_label = fmt::format("{} ({})", m.task[ia].name, task_unit(m, ia));
-    st.y_label = fmt::format("{} ({})", m.task[ib].name, task_unit(m, ib));
-    st.log_scale = false;
-    auto panel = [&](const std::string& title, auto value_of) {
-      plot::HeatmapPanel p;
-      p.title = title;
-      for (double v : av) p.x.push_back(v / sa);
-      for (double v : bv) p.y.push_back(v / sb);
-      for (std::size_t q = 0; q < n; ++q) {
-        p.value.push_back(cells[q].status == PoseStatus::ok ? value_of(q) : std::nan(""));
-        p.status.push_back(static_cast<std::uint8_t>(cells[q].status));
-      }
-      return p;
-    };
-    st.value_label = "largest normalised coupling |M_ij|/sqrt(M_ii M_jj)";
-    plot::heatmaps(out.path("coupling.png").string(), {panel(m.name + fixed, [&](std::size_t q) { return cells[q].coupling; })}, st);
-    // the drives of the first actuator's kind, side by side on one scale
-    std::vector<plot::HeatmapPanel> panels;
-    const bool angular = model.actuators.front().angular;
-    for (int q = 0; q < na; ++q) {
-      if (model.actuators[static_cast<std::size_t>(q)].angular != angular) continue;
-      panels.push_back(panel(model.actuators[static_cast<std::size_t>(q)].name, [&](std::size_t c) {
-        return drive[c * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)] / drive_scale(q);
-      }));
-    }
-    st.value_label = angular ? "inertia felt by the drive (kg m^2)" : "mass felt by the drive (kg)";
-    plot::heatmaps(out.path("drive_inertia.png").string(), panels, st);
-  }
-  std::vector<std::string> ours = {"inertia.csv", "inertia.h5", "coupling.png", "drive_inertia.png", "coupling.npy",
-                                   "M_min_kg.npy", "M_max_kg.npy", "status.npy", "*_inertia_kg.npy", "*_inertia_kg_m2.npy"};
-  for (const auto& t : m.task) ours.push_back(t.name + ".npy");
-  remove_stale_outputs(o.out, out.folder(), ours);
-  out.commit();
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("inertia map of {} ({}) over {} x {}, {} x {} poses{}:\n", m.name, r.origin, m.task[ia].name, m.task[ib].name,
+  fmt::print("inertia map of {} ({}) over {} x {}, {} x {} poses{}:\n", m.name, origin, m.task[ia].name, m.task[ib].name,
              nr, nc, fixed);
   std::size_t counts[5] = {0, 0, 0, 0, 0};
   for (const auto& c : cells) ++counts[static_cast<int>(c.status)];
@@ -266,10 +307,57 @@ void run(const Options& o) {
           hi = std::max(hi, drive[p * static_cast<std::size_t>(na) + static_cast<std::size_t>(q)]);
         }
       fmt::print("  {:<10} felt inertia {:.4g} .. {:.4g} {}\n", model.actuators[static_cast<std::size_t>(q)].name,
-                 lo / drive_scale(q), hi / drive_scale(q), drive_unit(q) == std::string("kg") ? "kg" : "kg m^2");
+                 lo / drive_scale(model, q), hi / drive_scale(model, q), drive_unit(model, q) == std::string("kg") ? "kg" : "kg m^2");
     }
     fmt::print("  {} of {} poses ok; {}\n", n_ok, n, statuses);
   }
+}
+
+void run(const Options& o) {
+  require_folder_name(o.out);
+  MachineArgs margs = o.machine;
+  const auto r = resolve_machine(margs);
+  const mech::Machine& m = r.machine;
+  const dyn::MachineModel model = dyn::dynamics_model(m);
+  warn_gravity(m);
+  if (o.grid.size() != 2)
+    throw InvalidInput(fmt::format("--grid: give exactly two, e.g. --grid {}=FROM:TO:N --grid {}=FROM:TO:N (got {})",
+                                   m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b", o.grid.size()));
+  auto [a, av] = parse_grid(m, o.grid[0], margs.strict_ranges);
+  auto [b, bv] = parse_grid(m, o.grid[1], margs.strict_ranges);
+  if (a == b) throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(a)].name));
+  const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+  const std::vector<double> task = task_values(m, margs, {m.task[ia].name, m.task[ib].name});
+  // the same closure per pose as a generic VSI map: its estimate
+  machines::Resolved generic = r;
+  generic.accelerator.reset();
+  VsiMapRequest est;
+  est.machine = &generic;
+  est.outer_values = av;
+  est.inner_values = bv;
+  est.figures = !o.no_figures;
+  const io::Formats formats = io::parse_formats(o.format);
+  est.formats = formats;
+  check_map_budget(estimate_vsi_maps(est), o.force, "inertia-map");
+  install_interrupt_handlers();
+  io::StagedDir out(o.out);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  const Grid G{m, model, ia, ib, av, bv, task};
+  std::vector<Cell> cells;
+  std::vector<double> drive;
+  sweep(G, cells, drive);
+  check_finite(G, cells, drive);
+  const std::string fixed = fixed_text(G);
+  io::write_grid(out.folder(), inertia_grid(G, cells, drive, fixed, r.origin), formats, "inertia", "inertia");
+  if (!o.no_figures) draw_figures(G, cells, drive, fixed, out);
+  std::vector<std::string> ours = {"inertia.csv", "inertia.h5", "coupling.png", "drive_inertia.png", "coupling.npy",
+                                   "M_min_kg.npy", "M_max_kg.npy", "status.npy", "*_inertia_kg.npy", "*_inertia_kg_m2.npy"};
+  for (const auto& t : m.task) ours.push_back(t.name + ".npy");
+  remove_stale_outputs(o.out, out.folder(), ours);
+  out.commit();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_summary(G, r.origin, cells, drive, fixed);
   fmt::print("wrote {} in {:.3f} s\n", o.out, secs);
 }
 
