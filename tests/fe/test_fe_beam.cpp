@@ -12,6 +12,7 @@
 #include "pkm/fe/check.hpp"
 #include "pkm/machines/upr_pru/limbs.hpp"
 #include "pkm/machines/upr_pru/seed000.hpp"
+#include "fe/cantilever.hpp"
 #include "support/work_dir.hpp"
 #include "support/near.hpp"
 #include "support/tolerances.hpp"
@@ -25,22 +26,9 @@ namespace {
 
 fs::path work_dir(const std::string& name) { return test::work_dir("fe", name); }
 
-// A clamped cantilever as a one-limb "machine": no passive joint, so the limb carries every
-// wrench (W_O = I) and the platform is the beam tip.
+// A clamped cantilever with its x hint off every axis (tests/fe/cantilever.hpp).
 std::vector<stiffness::Limb> cantilever(const Vec3& p0, const Vec3& p1, const beam::Section& s) {
-  stiffness::Limb L;
-  L.name = "cantilever";
-  L.W_O = Mat6::Identity();
-  beam::Segment seg;
-  seg.p0 = p0;
-  seg.p1 = p1;
-  seg.x_hint = Vec3(0.3, -0.2, 0.9);
-  seg.section = s;
-  seg.material = {210000.0, 80000.0};
-  L.segments = {seg};
-  L.base_joint = {"clamp", p0, {}, {}};
-  L.tip_joint = {"clamp", p1, {}, {}};
-  return {L};
+  return test::cantilever(p0, p1, Vec3(0.3, -0.2, 0.9), s);
 }
 
 }  // namespace

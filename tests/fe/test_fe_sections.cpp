@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "fe/cantilever.hpp"
 #include "mechanism/machines.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/mechanism/pose.hpp"
@@ -19,23 +20,9 @@ namespace {
 
 fs::path work_dir(const std::string& name) { return test::work_dir("fe_sections", name); }
 
-// A clamped cantilever p0 -> p1 as a one-limb "machine" (W_O = I: the limb carries every
-// wrench), its section's y the normal part of y_given (the beam's x hint).
-std::vector<stiffness::Limb> cantilever(const Vec3& p0, const Vec3& p1, const Vec3& y_given, const beam::Section& s) {
-  stiffness::Limb L;
-  L.name = "cantilever";
-  L.W_O = Mat6::Identity();
-  beam::Segment seg;
-  seg.p0 = p0;
-  seg.p1 = p1;
-  seg.x_hint = y_given;
-  seg.section = s;
-  seg.material = {210000.0, 80000.0};
-  L.segments = {seg};
-  L.base_joint = {"clamp", p0, {}, {}};
-  L.tip_joint = {"clamp", p1, {}, {}};
-  return {L};
-}
+// A clamped cantilever p0 -> p1 (tests/fe/cantilever.hpp), its section's y the normal part of
+// y_given (the beam's x hint).
+using test::cantilever;
 
 struct Axes {
   Vec3 x, y, z;  // the spec's section frame
