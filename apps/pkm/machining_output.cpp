@@ -69,7 +69,7 @@ MachiningRun run_machining(const mechanism::Machine& m, const std::string& machi
     s.energy_rate = a.energy_rate;
     s.power_residual = a.power_residual;
   }
-  run.summary = mc_::summarize(run.samples);
+  run.summary = ptt::summarize(run.samples);
   return run;
 }
 
@@ -84,7 +84,7 @@ double out_effort(int i, double v) {
   return i < 3 ? v : v * kNmm_to_Nm;
 }
 std::string effort_key(int i) {
-  return std::string(mc_::effort_name(i)) + (i < 3 ? "_N" : "_Nm");
+  return std::string(ptt::effort_name(i)) + (i < 3 ? "_N" : "_Nm");
 }
 
 const char* kParts[4] = {"grav", "inert", "cor", "cut"};
@@ -102,7 +102,7 @@ const ptt::Vec5& part(const ptt::Effort& e, int p) {
 }
 
 std::string pair_name(int i, int j) {
-  return fmt::format("{}_{}", mc_::axis_name(i), mc_::axis_name(j));
+  return fmt::format("{}_{}", ptt::axis_name(i), ptt::axis_name(j));
 }
 
 /// The unit of a trajectory column, from its name (HDF5 attribute).
@@ -129,10 +129,10 @@ std::pair<std::vector<io::TableColumn>, std::vector<double>> trajectory_table(co
                                     "s1", "s2",    "s3",    "F1",    "F2",  "F3",  "T_C", "T_A",     "v1",
                                     "v2", "v3",    "w_C",   "w_A",   "Ftool_x", "Ftool_y", "Ftool_z"};
   for (int p = 0; p < 4; ++p)
-    for (int i = 0; i < 5; ++i) names.push_back(fmt::format("{}_{}", kParts[p], mc_::effort_name(i)));
+    for (int i = 0; i < 5; ++i) names.push_back(fmt::format("{}_{}", kParts[p], ptt::effort_name(i)));
   for (int i = 0; i < 5; ++i)
     for (int j = i + 1; j < 5; ++j) names.push_back("kM_" + pair_name(i, j));
-  for (int i = 0; i < 5; ++i) names.push_back(fmt::format("cross_{}", mc_::effort_name(i)));
+  for (int i = 0; i < 5; ++i) names.push_back(fmt::format("cross_{}", ptt::effort_name(i)));
   for (const char* c : {"P_act_W", "P_tool_W", "dE_dt_W", "P_residual_W", "E_J", "psi", "sigma"}) names.push_back(c);
   std::vector<io::TableColumn> cols;
   for (const auto& n : names) cols.push_back({n, column_unit(n)});
@@ -265,7 +265,7 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     for (std::size_t k = 0; k < n; ++k) v[k] = f(S[k]);
     return v;
   };
-  const auto t = col([](const mc_::Sample& s) { return s.path.t; });
+  const auto t = col([](const ptt::Sample& s) { return s.path.t; });
   const std::string title_case = fmt::format("3PTT-2R, case {}", run.mc.name);
   std::vector<std::string> figures;
 
@@ -302,9 +302,9 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     }
     plot::Polyline3 path;
     path.highlight = true;
-    path.x = col([](const mc_::Sample& s) { return s.tool.p_tip.x(); });
-    path.y = col([](const mc_::Sample& s) { return s.tool.p_tip.y(); });
-    path.z = col([](const mc_::Sample& s) { return s.tool.p_tip.z(); });
+    path.x = col([](const ptt::Sample& s) { return s.tool.p_tip.x(); });
+    path.y = col([](const ptt::Sample& s) { return s.tool.p_tip.y(); });
+    path.z = col([](const ptt::Sample& s) { return s.tool.p_tip.z(); });
     v.lines.push_back(std::move(path));
     plot::view3d_figure(dir.path(prefix + "surface_path.png"), v);
     figures.push_back("surface_path.png");
@@ -316,10 +316,10 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     p.x_label = "x (mm)";
     p.y_label = "y (mm)";
     p.equal_aspect = true;
-    p.series.push_back({"tool tip", col([](const mc_::Sample& s) { return s.tool.p_tip.x(); }),
-                        col([](const mc_::Sample& s) { return s.tool.p_tip.y(); })});
-    p.series.push_back({"platform centre", col([](const mc_::Sample& s) { return s.x(0); }),
-                        col([](const mc_::Sample& s) { return s.x(1); })});
+    p.series.push_back({"tool tip", col([](const ptt::Sample& s) { return s.tool.p_tip.x(); }),
+                        col([](const ptt::Sample& s) { return s.tool.p_tip.y(); })});
+    p.series.push_back({"platform centre", col([](const ptt::Sample& s) { return s.x(0); }),
+                        col([](const ptt::Sample& s) { return s.x(1); })});
     plot::line_figure(dir.path(prefix + "path_plan.png"), {p}, 900, 900);
     figures.push_back("path_plan.png");
   }
@@ -329,11 +329,11 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     a.title = "Tool-tip height (" + title_case + ")";
     a.x_label = "t (s)";
     a.y_label = "tcp z (mm)";
-    a.series.push_back({"tool tip z", t, col([](const mc_::Sample& s) { return s.tool.p_tip.z(); })});
+    a.series.push_back({"tool tip z", t, col([](const ptt::Sample& s) { return s.tool.p_tip.z(); })});
     b.title = "Platform height";
     b.x_label = "t (s)";
     b.y_label = "platform z (mm)";
-    b.series.push_back({"platform z", t, col([](const mc_::Sample& s) { return s.x(2); })});
+    b.series.push_back({"platform z", t, col([](const ptt::Sample& s) { return s.x(2); })});
     plot::line_figure(dir.path(prefix + "z_time.png"), {a, b});
     figures.push_back("z_time.png");
   }
@@ -344,13 +344,13 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     a.x_label = "t (s)";
     a.y_label = "force (N)";
     for (int i = 0; i < 3; ++i)
-      a.series.push_back({mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.tau.total(i); })});
+      a.series.push_back({ptt::effort_name(i), t, col([i](const ptt::Sample& s) { return s.tau.total(i); })});
     b.title = "Head motor torques";
     b.x_label = "t (s)";
     b.y_label = "torque (N m)";
     for (int i = 3; i < 5; ++i)
       b.series.push_back(
-          {mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.tau.total(i) * kNmm_to_Nm; })});
+          {ptt::effort_name(i), t, col([i](const ptt::Sample& s) { return s.tau.total(i) * kNmm_to_Nm; })});
     plot::line_figure(dir.path(prefix + "efforts.png"), {a, b});
     figures.push_back("efforts.png");
   }
@@ -360,12 +360,12 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     const char* part_label[4] = {"gravity", "inertial", "Coriolis", "cutting"};
     for (int i : {0, 4}) {
       plot::Panel p;
-      p.title = fmt::format("Parts of {} ({})", mc_::effort_name(i), title_case);
+      p.title = fmt::format("Parts of {} ({})", ptt::effort_name(i), title_case);
       p.x_label = "t (s)";
       p.y_label = i < 3 ? "force (N)" : "torque (N m)";
       for (int q = 0; q < 4; ++q)
         p.series.push_back(
-            {part_label[q], t, col([&, i, q](const mc_::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
+            {part_label[q], t, col([&, i, q](const ptt::Sample& s) { return out_effort(i, part(s.tau, q)(i)); })});
       panels.push_back(std::move(p));
     }
     plot::line_figure(dir.path(prefix + "effort_split.png"), panels);
@@ -385,11 +385,11 @@ std::vector<std::string> stage_machining_outputs(io::StagedDir& dir, const std::
     c.y_label = "force (N)";
     for (int i = 0; i < 5; ++i)
       for (int j = i + 1; j < 5; ++j)
-        (j < 3 ? a : b).series.push_back({pair_name(i, j), t, col([i, j](const mc_::Sample& s) {
+        (j < 3 ? a : b).series.push_back({pair_name(i, j), t, col([i, j](const ptt::Sample& s) {
                                             return s.coupling(i, j);
                                           })});
     for (int i = 0; i < 3; ++i)
-      c.series.push_back({mc_::effort_name(i), t, col([i](const mc_::Sample& s) { return s.cross_force(i); })});
+      c.series.push_back({ptt::effort_name(i), t, col([i](const ptt::Sample& s) { return s.cross_force(i); })});
     plot::line_figure(dir.path(prefix + "coupling.png"), {a, b, c});
     figures.push_back("coupling.png");
   }

@@ -7,7 +7,7 @@
 
 #include "pkm/io/output.hpp"
 #include "pkm/io/table.hpp"
-#include "pkm/machining/simulation.hpp"
+#include "pkm/machines/ptt3_2r/machining.hpp"
 #include "pkm/mechanism/model.hpp"
 
 namespace pkm::cli {
@@ -19,8 +19,8 @@ bool has_seed001_layout(const mechanism::Machine& m);
 struct MachiningRun {
   std::string machine;  ///< as given on the command line
   machining::MachiningCase mc;
-  std::vector<machining::Sample> samples;
-  machining::Summary summary;
+  std::vector<machines::ptt3_2r::Sample> samples;
+  machines::ptt3_2r::Summary summary;
 };
 
 /// Runs the case on `m` (has_seed001_layout) through the generic tool-pose inverse and dynamics

@@ -29,7 +29,7 @@ struct CaseNumbers {
   double grav_max, inert_max, cor_max, cut_max;  // screw rows, N
 };
 
-CaseNumbers numbers(const machining::Summary& s) {
+CaseNumbers numbers(const ptt::Summary& s) {
   CaseNumbers n;
   n.f_min = s.effort_min.head<3>().minCoeff();
   n.f_max = s.effort_max.head<3>().maxCoeff();
@@ -113,8 +113,8 @@ void run_study(const std::string& out_dir, const std::vector<std::string>& optio
   row("Coriolis share, peak over peak",
       [](const MachiningRun& r) { return fmt::format("{:.1f} %", 100 * r.summary.coriolis_share_peak); });
   row("max normalised coupling (pair)", [](const MachiningRun& r) {
-    return fmt::format("{:.3f} ({}-{})", r.summary.coupling_max_offdiag, machining::axis_name(r.summary.coupling_max_i),
-                       machining::axis_name(r.summary.coupling_max_j));
+    return fmt::format("{:.3f} ({}-{})", r.summary.coupling_max_offdiag, ptt::axis_name(r.summary.coupling_max_i),
+                       ptt::axis_name(r.summary.coupling_max_j));
   });
   row("max coupling force on a screw (N)",
       [](const MachiningRun& r) { return fmt::format("{:.2f}", r.summary.cross_force_max_abs.head<3>().maxCoeff()); });

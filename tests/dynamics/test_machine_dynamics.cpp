@@ -18,7 +18,7 @@
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
-#include "pkm/machining/simulation.hpp"
+#include "pkm/machines/ptt3_2r/machining.hpp"
 #include "ptt3_2r/trajectory.hpp"
 
 using namespace pkm;
@@ -434,7 +434,7 @@ TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongTheMachiningCasesAn
     }
   };
   for (const auto& name : machining::case_names()) {
-    const auto samples = machining::simulate(pm, machining::named_case(name));
+    const auto samples = ptt::simulate(pm, machining::named_case(name));
     mech::PoseData d;
     mech::reset_to_home(m, d);
     for (std::size_t i = 0; i < samples.size(); i += std::max<std::size_t>(1, samples.size() / 60)) {
@@ -461,7 +461,7 @@ TEST(AnyMachineMachining, Format1Ptt3FollowsTheBenchmarkAsTheDedicatedModelDoes)
   double worst_x = 0, worst_tau = 0, worst_res = 0;
   for (const auto& name : machining::case_names()) {
     const auto mc = machining::named_case(name);
-    const auto ref = machining::simulate(*res.ptt3_2r, mc);
+    const auto ref = ptt::simulate(*res.ptt3_2r, mc);
     const auto any = machining::simulate_any(res.machine, mc, Vec3::Zero(), true);
     ASSERT_EQ(ref.size(), any.size());
     std::size_t compared = 0;

@@ -1,12 +1,14 @@
 // Machining benchmark of seed 001 on the built-in 3PTT-2R: head kinematics, power balance.
 #include <gtest/gtest.h>
 
-#include "pkm/machining/simulation.hpp"
+#include "pkm/machines/ptt3_2r/machining.hpp"
 #include "support/near.hpp"
 #include "support/reference.hpp"
 
 using namespace pkm;
 using namespace pkm::machining;
+using namespace pkm::machines::ptt3_2r;  // the dedicated simulation (Sample, simulate, summarize)
+namespace ptt = pkm::machines::ptt3_2r;
 
 namespace {
 const std::vector<Sample>& nominal() {

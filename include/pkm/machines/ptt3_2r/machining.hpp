@@ -1,7 +1,10 @@
 #pragma once
-/// \file The seed-001 machining simulation on the 3PTT-2R: tool path -> head kinematics ->
-/// platform state -> inverse kinematics -> inverse dynamics with its split, the joint-space
-/// coupling and the power balance, at every sample of the path.
+/// \file The seed-001 machining simulation on the dedicated 3PTT-2R model: tool path -> head
+/// kinematics -> platform state -> inverse kinematics -> inverse dynamics with its split, the
+/// joint-space coupling and the power balance, at every sample of the path. The commands run the
+/// generic path (machining/any_machine.hpp) and present its samples of a machine with the
+/// 3PTT-2R's layout in this file's Sample and Summary (the seed-001 outputs); simulate() is the
+/// dedicated reference the tests hold the generic path to.
 ///
 /// Platform state from the head (docs/machining.md, "The benchmark"): tip = p + R1 d2 + R2 d_tip with
 /// R1 = Rz(th1), R2 = R1 Rx(th2), so with e1 = R1 d2, e2 = R2 d_tip, w1 = th1_dot e_z,
@@ -18,51 +21,49 @@
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machining/cases.hpp"
 
-namespace pkm::machining {
-
-namespace ptt = pkm::machines::ptt3_2r;
+namespace pkm::machines::ptt3_2r {
 
 /// Everything computed at one path sample (library units: mm, s, rad, N, N*mm, N*mm/s).
 struct Sample {
-  PathPoint path;
-  ToolState tool;
-  CuttingForce force;                         ///< force of the workpiece on the tool tip, N
-  ptt::Vec5 x, x_dot, x_ddot;                 ///< task state [p, th1, th2] and its rates
-  ptt::Vec5 q, q_dot, q_ddot;                 ///< actuators [s1 s2 s3 (mm), th1 th2 (rad)] and rates
-  ptt::Effort tau;                            ///< efforts [F1 F2 F3 (N), T_C T_A (N*mm)] and their split
-  ptt::Mat5 coupling = ptt::Mat5::Zero();     ///< |M_ij| / sqrt(M_ii M_jj)
-  ptt::Vec5 cross_force = ptt::Vec5::Zero();  ///< sum_{j != i} M_ij q_ddot_j (N; N*mm)
-  double energy = 0;                          ///< T + U, N*mm
-  double power_actuators = 0;                 ///< tau . q_dot, N*mm/s
-  double power_tool = 0;                      ///< F . v_tip, N*mm/s
-  double energy_rate = 0;                     ///< d(T + U)/dt by finite differences, N*mm/s
-  double power_residual = 0;                  ///< power_actuators + power_tool - energy_rate, N*mm/s
+  machining::PathPoint path;
+  machining::ToolState tool;
+  machining::CuttingForce force;    ///< force of the workpiece on the tool tip, N
+  Vec5 x, x_dot, x_ddot;            ///< task state [p, th1, th2] and its rates
+  Vec5 q, q_dot, q_ddot;            ///< actuators [s1 s2 s3 (mm), th1 th2 (rad)] and rates
+  Effort tau;                       ///< efforts [F1 F2 F3 (N), T_C T_A (N*mm)] and their split
+  Mat5 coupling = Mat5::Zero();     ///< |M_ij| / sqrt(M_ii M_jj)
+  Vec5 cross_force = Vec5::Zero();  ///< sum_{j != i} M_ij q_ddot_j (N; N*mm)
+  double energy = 0;              ///< T + U, N*mm
+  double power_actuators = 0;     ///< tau . q_dot, N*mm/s
+  double power_tool = 0;          ///< F . v_tip, N*mm/s
+  double energy_rate = 0;         ///< d(T + U)/dt by finite differences, N*mm/s
+  double power_residual = 0;      ///< power_actuators + power_tool - energy_rate, N*mm/s
 };
 
 /// Runs the case on the machine. `progress` (optional) is called with the finished fraction.
 /// Throws PoseError (time, position and the machine's message) at the first sample that is
 /// unreachable or singular, InvalidInput for invalid parameters.
-std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
+std::vector<Sample> simulate(const Model& model, const machining::MachiningCase& mc,
                              const std::function<void(double)>& progress = {});
 
 /// Platform task state (x, x_dot, x_ddot: mm, rad and rates) that puts the tool tip on `ts`.
-void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, ptt::Vec5& x_dot, ptt::Vec5& x_ddot);
+void platform_state(const Model& model, const machining::ToolState& ts, Vec5& x, Vec5& x_dot, Vec5& x_ddot);
 
 /// Figures of merit of a run (library units unless the name says otherwise).
 struct Summary {
   double duration = 0;  ///< s
   std::size_t samples = 0;
-  ptt::Vec5 effort_min, effort_max;                                                ///< [N x3, N*mm x2]
-  ptt::Vec5 gravity_max_abs, inertial_max_abs, coriolis_max_abs, cutting_max_abs;  ///< per axis
-  ptt::Vec5 q_min, q_max, q_dot_max_abs;
+  Vec5 effort_min, effort_max;                                                ///< [N x3, N*mm x2]
+  Vec5 gravity_max_abs, inertial_max_abs, coriolis_max_abs, cutting_max_abs;  ///< per axis
+  Vec5 q_min, q_max, q_dot_max_abs;
   Vec3 p_min, p_max;  ///< platform box, mm
   /// Path sums over the screw rows: sum |part| / sum |tau - G| (L1 over time and screws).
   double inertial_share = 0, coriolis_share = 0, cutting_share = 0;
   double coriolis_share_peak = 0;              ///< max_t |C q_dot|_1 / max_t |tau - G|_1 over the screw rows
-  ptt::Mat5 coupling_max = ptt::Mat5::Zero();  ///< max over time of each normalised entry
+  Mat5 coupling_max = Mat5::Zero();            ///< max over time of each normalised entry
   double coupling_max_offdiag = 0;             ///< largest off-diagonal entry of coupling_max
   int coupling_max_i = 0, coupling_max_j = 0;
-  ptt::Vec5 cross_force_max_abs;                  ///< N; N*mm
+  Vec5 cross_force_max_abs;                       ///< N; N*mm
   double peak_power = 0;                          ///< max_t |tau . q_dot|, N*mm/s
   double peak_axis_power = 0;                     ///< max_t max_i |tau_i q_dot_i|, N*mm/s
   double residual_max_abs = 0, residual_rms = 0;  ///< power balance, N*mm/s
@@ -75,4 +76,4 @@ Summary summarize(const std::vector<Sample>& samples);
 const char* axis_name(int i);
 const char* effort_name(int i);
 
-}  // namespace pkm::machining
+}  // namespace pkm::machines::ptt3_2r

@@ -1,4 +1,4 @@
-#include "pkm/machining/simulation.hpp"
+#include "pkm/machines/ptt3_2r/machining.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "pkm/core/error.hpp"
 #include "pkm/machining/power_balance.hpp"
 
-namespace pkm::machining {
+namespace pkm::machines::ptt3_2r {
 
 const char* axis_name(int i) {
   static const char* n[5] = {"s1", "s2", "s3", "C", "A"};
@@ -19,7 +19,7 @@ const char* effort_name(int i) {
   return n[i];
 }
 
-void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, ptt::Vec5& x_dot, ptt::Vec5& x_ddot) {
+void platform_state(const Model& model, const machining::ToolState& ts, Vec5& x, Vec5& x_dot, Vec5& x_ddot) {
   const double th1 = ts.th(0), th2 = ts.th(1);
   const Mat3 R1 = Eigen::AngleAxisd(th1, Vec3::UnitZ()).toRotationMatrix();
   const Mat3 R2 = R1 * Eigen::AngleAxisd(th2, Vec3::UnitX()).toRotationMatrix();
@@ -34,7 +34,7 @@ void platform_state(const ptt::Model& model, const ToolState& ts, ptt::Vec5& x, 
   x_ddot << ts.a_tip - (al1.cross(e1) + w1.cross(w1.cross(e1))) - (al2.cross(e2) + w2.cross(w2.cross(e2))), ts.th_ddot;
 }
 
-std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
+std::vector<Sample> simulate(const Model& model, const machining::MachiningCase& mc,
                              const std::function<void(double)>& progress) {
   model.validate();
   mc.surface.validate();
@@ -42,39 +42,39 @@ std::vector<Sample> simulate(const ptt::Model& model, const MachiningCase& mc,
   if (mc.law.r_end > mc.surface.aperture * (1 + 1e-12))
     throw InvalidInput(fmt::format("the path ends at r = {} mm, outside the surface aperture {} mm", mc.law.r_end,
                                    mc.surface.aperture));
-  const std::vector<PathPoint> path = sample_spiral(mc.law);
+  const std::vector<machining::PathPoint> path = machining::sample_spiral(mc.law);
   std::vector<Sample> out(path.size());
-  const ptt::Bodies bodies = ptt::bodies(model);
-  ptt::Motions work;
+  const Bodies bodies = ptt3_2r::bodies(model);
+  Motions work;
   const std::size_t every = std::max<std::size_t>(1, path.size() / 100);
   for (std::size_t k = 0; k < path.size(); ++k) {
     Sample& s = out[k];
     s.path = path[k];
-    s.tool = tool_state(mc.surface, mc.law, path[k], mc.axes);
-    s.force = cutting_force(mc.force, path[k].t, path[k].sigma, s.tool);
+    s.tool = machining::tool_state(mc.surface, mc.law, path[k], mc.axes);
+    s.force = machining::cutting_force(mc.force, path[k].t, path[k].sigma, s.tool);
     platform_state(model, s.tool, s.x, s.x_dot, s.x_ddot);
-    const ptt::Kinematics kin = ptt::inverse_kinematics(model, s.x);
+    const Kinematics kin = inverse_kinematics(model, s.x);
     if (kin.status != PoseStatus::ok)
       throw PoseError(kin.status,
                       fmt::format("machining case '{}' at t = {:.3f} s (tool tip ({:.2f}, {:.2f}, {:.2f}) mm, "
                                   "platform ({:.2f}, {:.2f}, {:.2f}) mm): {}",
                                   mc.name, path[k].t, s.tool.p_tip.x(), s.tool.p_tip.y(), s.tool.p_tip.z(), s.x(0),
                                   s.x(1), s.x(2), kin.message));
-    ptt::inverse_dynamics(model, bodies, kin, s.x_dot, s.x_ddot, s.force.total, work, s.tau);
+    inverse_dynamics(model, bodies, kin, s.x_dot, s.x_ddot, s.force.total, work, s.tau);
     s.q = kin.x;
     s.q.head<3>() = kin.s;
-    s.q_dot = ptt::actuator_rates(kin, s.x_dot);
-    s.q_ddot = ptt::actuator_accelerations(kin, s.x_dot, s.x_ddot);
-    const ptt::JointSpace js = ptt::joint_space(model, kin, s.x_dot);
-    const ptt::Coupling c = ptt::coupling(js, s.q_ddot);
+    s.q_dot = actuator_rates(kin, s.x_dot);
+    s.q_ddot = actuator_accelerations(kin, s.x_dot, s.x_ddot);
+    const JointSpace js = joint_space(model, kin, s.x_dot);
+    const Coupling c = coupling(js, s.q_ddot);
     s.coupling = c.normalized;
     s.cross_force = c.cross_force;
-    s.energy = ptt::kinetic_energy(model, kin, s.x_dot) + ptt::potential_energy(model, kin);
+    s.energy = kinetic_energy(model, kin, s.x_dot) + potential_energy(model, kin);
     s.power_actuators = s.tau.total.dot(s.q_dot);
     s.power_tool = s.force.total.dot(s.tool.v_tip);
     if (progress && k % every == 0) progress(static_cast<double>(k) / static_cast<double>(path.size()));
   }
-  set_power_balance(out);  // d(T + U)/dt by three-point differences, and the residual
+  machining::set_power_balance(out);  // d(T + U)/dt by three-point differences, and the residual
   if (progress) progress(1.0);
   return out;
 }
@@ -145,4 +145,4 @@ Summary summarize(const std::vector<Sample>& samples) {
   return s;
 }
 
-}  // namespace pkm::machining
+}  // namespace pkm::machines::ptt3_2r
