@@ -15,6 +15,7 @@
 #include "pkm/io/json.hpp"
 #include "pkm/io/output.hpp"
 #include "machine_args.hpp"
+#include "upr_pru_aliases.hpp"
 
 namespace pkm::cli {
 namespace {
@@ -165,7 +166,8 @@ const Command reg([](CLI::App& app) {
   auto* sub = app.add_subcommand("fe-check",
                                  "Independent finite-element check (CalculiX ccx) of the stiffness at one pose: FE "
                                  "compliance and deformation next to the analytic model's");
-  add_machine_flags(sub, opt->machine, "", true);
+  add_machine_flags(sub, opt->machine, true);
+  add_upr_pru_pose_aliases(sub, opt->machine);  // the 2-UPR-PRU's older --beta/--gamma/--z
   sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm")->required();
   sub->add_option("--model", opt->model, "beam (Timoshenko beams, exact) or solid (gmsh-meshed rods)")
       ->capture_default_str();

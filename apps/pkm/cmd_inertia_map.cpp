@@ -153,9 +153,8 @@ void run(const Options& o) {
                                      bv[p % nc] / task_scale(m, ib), task_unit(m, ib)));
   }
   // what the map holds fixed (the other task coordinates), for the figure titles and the summary
-  std::string fixed;
-  for (std::size_t t = 0; t < m.task.size(); ++t)
-    if (t != ia && t != ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
+  const std::string others = describe_task(m, task, {ia, ib});
+  const std::string fixed = others.empty() ? "" : ", " + others;
   // CSV: grid columns, coupling, eigenvalues, drive inertias, status
   const double sa = task_scale(m, ia), sb = task_scale(m, ib);
   auto drive_unit = [&](int q) { return model.actuators[static_cast<std::size_t>(q)].angular ? "kg_m2" : "kg"; };
@@ -276,7 +275,7 @@ const Command reg([](CLI::App& app) {
       "inertia-map",
       "Maps of the dynamic coupling of a machine with masses over two task coordinates: the largest normalised "
       "coupling of M(x), its extreme eigenvalues and the inertia each drive feels");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--grid", opt->grid,
                   "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates; NAME=N or NAME alone: over the "
                   "file's range of NAME, N (default 41) points")

@@ -324,7 +324,7 @@ const Command reg([](CLI::App& app) {
       "inverse-dynamics",
       "Actuator efforts of a machine with masses along task states: each actuator's value and effort (N for a "
       "prismatic drive, N m for a revolute one), split into gravity, inertial, velocity-product and tool parts");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--states", opt->states,
                   "CSV of states, columns found by name: t (s); for each task coordinate c: c, c_vel, c_acc (mm or "
                   "deg, per s, per s^2); optionally Fx, Fy, Fz (N), Mx, My, Mz (N mm), the wrench the workpiece "

@@ -173,7 +173,7 @@ const Command reg([](CLI::App& app) {
   auto* sub = app.add_subcommand("machining",
                                  "Machining benchmark of seed 001 (surface, spiral path, inverse dynamics, coupling, "
                                  "figures) on the 3PTT-2R or any machine with masses");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--origin", opt->origin,
                   "x,y,z (mm, B): move the part (the benchmark's tool path) by this offset; any other machine than the "
                   "3PTT-2R runs the generic path");

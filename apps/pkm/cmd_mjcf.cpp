@@ -44,7 +44,7 @@ const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand(
       "mjcf", "Write a machine with masses as a MuJoCo model (MJCF) with loop-closing equality constraints");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--out", opt->out, "output .xml file")->required();
   sub->add_option("--pose", opt->machine.pose,
                   "a pose written as the keyframe 'reference' (every task coordinate: name=value,..., mm and deg)");

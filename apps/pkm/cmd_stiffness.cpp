@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "common.hpp"
 #include "machine_args.hpp"
+#include "upr_pru_aliases.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/io/json.hpp"
 #include "pkm/stiffness/assembly.hpp"
@@ -87,7 +88,8 @@ void run(const Options& o) {
 const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand("stiffness", "Elastostatic stiffness of a machine at one pose");
-  add_machine_flags(sub, opt->machine, "", true);
+  add_machine_flags(sub, opt->machine, true);
+  add_upr_pru_pose_aliases(sub, opt->machine);  // the 2-UPR-PRU's older --beta/--gamma/--z
   sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm (base axes)")->required();
   sub->add_flag("--json", opt->json, "one JSON object on stdout");
   sub->callback([opt] { run(*opt); });

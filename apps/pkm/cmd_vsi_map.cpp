@@ -185,7 +185,7 @@ const Command reg([](CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* sub = app.add_subcommand(
       "vsi-map", "VSI maps of a machine over two task coordinates (or a volume over three), the others fixed");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--grid", opt->grid,
                   "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates (three times: a volume, the "
                   "first the slowest axis); NAME=N or NAME alone: over the file's range of NAME, N (default 41) points");

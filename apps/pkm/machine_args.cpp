@@ -11,6 +11,7 @@
 
 #include "common.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/machines/dedicated.hpp"
 
 namespace pkm::cli {
 
@@ -25,21 +26,22 @@ std::string task_names(const mechanism::Machine& m) {
 const char* task_unit(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? "deg" : "mm"; }
 double task_scale(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? units::deg : 1.0; }
 
-void add_machine_flags(CLI::App* sub, MachineArgs& a, const std::string& default_machine, bool pose) {
-  a.machine = default_machine;
-  auto* opt = sub->add_option("--machine", a.machine,
-                              std::string(default_machine.empty() ? "(required) " : "") + "built-in name (" +
-                                  fmt::format("{}", fmt::join(machines::builtin_names(), ", ")) +
-                                  "), a format-1 machine file or a dedicated file (machine: 2upr-pru / 3ptt-2r)");
-  if (!default_machine.empty()) opt->capture_default_str();
+void add_machine_flags(CLI::App* sub, MachineArgs& a, bool pose) {
+  sub->add_option("--machine", a.machine,
+                  fmt::format("(required) built-in name ({}), a format-1 machine file or a dedicated file (machine: {})",
+                              fmt::join(machines::builtin_names(), ", "),
+                              fmt::join(machines::dedicated_format_names(), " / ")));
   sub->add_option("--set", a.set, "parameter values of the machine file: name=value,... (file units)");
   if (!pose) return;
   sub->add_option("--pose", a.pose, "task coordinates: name=value,... (mm and deg), e.g. z=320,a=5,b=-4");
   sub->add_flag("--strict-ranges", a.strict_ranges,
                 "a task value outside the machine file's ranges is an error (exit 3), not a warning");
-  sub->add_option("--beta", a.beta, "2-UPR-PRU: beta, deg (same as --pose beta=...)");
-  sub->add_option("--gamma", a.gamma, "2-UPR-PRU: gamma, deg (same as --pose gamma=...)");
-  sub->add_option("--z", a.z, "2-UPR-PRU: height z of o, mm (same as --pose z=...)");
+}
+
+void add_pose_alias(CLI::App* sub, MachineArgs& a, const std::string& flag, const std::string& coordinate,
+                    const std::string& help) {
+  a.aliases.push_back({flag, coordinate, std::nullopt});
+  sub->add_option("--" + flag, a.aliases.back().value, help);
 }
 
 std::vector<std::pair<std::string, double>> parse_assignments(const std::string& flag, const std::string& text) {
@@ -78,16 +80,15 @@ machines::Resolved resolve_machine(const MachineArgs& a) {
 std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& a,
                                 const std::vector<std::string>& free) {
   auto given = parse_assignments("--pose", a.pose);
-  const std::pair<const char*, const std::optional<double>*> legacy[3] = {
-      {"beta", &a.beta}, {"gamma", &a.gamma}, {"z", &a.z}};
-  for (const auto& [name, v] : legacy) {
-    if (!v->has_value()) continue;
+  for (const auto& al : a.aliases) {
+    if (!al.value) continue;
+    const std::string& name = al.coordinate;
     if (m.task_index(name) < 0)
       throw InvalidInput(fmt::format("--{}: {} has no task coordinate '{}'; its task coordinates are {} (use --pose)",
-                                     name, m.name, name, task_names(m)));
+                                     al.flag, m.name, name, task_names(m)));
     for (const auto& g : given)
-      if (g.first == name) throw InvalidInput(fmt::format("--{} and --pose {}=... both given", name, name));
-    given.emplace_back(name, require_finite(std::string("--") + name, **v));
+      if (g.first == name) throw InvalidInput(fmt::format("--{} and --pose {}=... both given", al.flag, name));
+    given.emplace_back(name, require_finite("--" + al.flag, *al.value));
   }
   std::vector<double> task(m.task.size(), 0.0);
   std::vector<bool> set(m.task.size(), false);
@@ -135,10 +136,12 @@ void check_range(const mechanism::Machine& m, std::size_t i, double value, bool 
                      "against; --strict-ranges makes this an error)\n", msg);
 }
 
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task) {
+std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task,
+                          const std::vector<std::size_t>& skip) {
   std::vector<std::string> s;
   for (std::size_t i = 0; i < m.task.size() && i < task.size(); ++i)
-    s.push_back(fmt::format("{} = {:.6g} {}", m.task[i].name, task[i] / task_scale(m, i), task_unit(m, i)));
+    if (std::find(skip.begin(), skip.end(), i) == skip.end())
+      s.push_back(fmt::format("{} = {:.6g} {}", m.task[i].name, task[i] / task_scale(m, i), task_unit(m, i)));
   return fmt::format("{}", fmt::join(s, ", "));
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // The machine and pose flags every machine command shares, parsed once: --machine (built-in
-// name, dedicated file or format-1 file), --set name=value,... (parameters), --pose
-// name=value,... (task coordinates, mm and deg), and the 2-UPR-PRU's older --beta/--gamma/--z.
+// name, dedicated file or format-1 file; required), --set name=value,... (parameters), --pose
+// name=value,... (task coordinates, mm and deg), and the pose aliases that a machine's own
+// older flags register beside its study (add_pose_alias). No flag here names a machine.
 #include <CLI/CLI.hpp>
 
+#include <list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -14,17 +16,28 @@
 
 namespace pkm::cli {
 
+/// A flag --<flag> VALUE that stands for --pose <coordinate>=VALUE (file units).
+struct PoseAlias {
+  std::string flag;        ///< without the dashes
+  std::string coordinate;  ///< the task coordinate it sets
+  std::optional<double> value;
+};
+
 struct MachineArgs {
   std::string machine;
   std::string set;   ///< "name=value,..."
   std::string pose;  ///< "name=value,..."
-  std::optional<double> beta, gamma, z;  ///< the older 2-UPR-PRU flags (deg, deg, mm)
+  std::list<PoseAlias> aliases;  ///< registered by add_pose_alias (a list: CLI11 keeps references)
   bool strict_ranges = false;  ///< --strict-ranges: a task value outside the file's ranges is an error
 };
 
-/// Adds --machine (default `default_machine`) and --set; with `pose`, --pose, --strict-ranges
-/// and the older --beta/--gamma/--z too.
-void add_machine_flags(CLI::App* sub, MachineArgs& a, const std::string& default_machine, bool pose);
+/// Adds --machine (required: a command defaults to no machine; a missing one is reported by
+/// resolve_machine() with the built-in names) and --set; with `pose`, --pose and --strict-ranges.
+void add_machine_flags(CLI::App* sub, MachineArgs& a, bool pose);
+
+/// Adds --<flag> VALUE as an alias of --pose <coordinate>=VALUE; `help` says whose flag it is.
+void add_pose_alias(CLI::App* sub, MachineArgs& a, const std::string& flag, const std::string& coordinate,
+                    const std::string& help);
 
 /// "a=1,b=2" -> [(a, 1), (b, 2)]; finite numbers, names not repeated.
 std::vector<std::pair<std::string, double>> parse_assignments(const std::string& flag, const std::string& text);
@@ -32,7 +45,7 @@ std::vector<std::pair<std::string, double>> parse_assignments(const std::string&
 /// --machine with --set through the one dispatch point.
 machines::Resolved resolve_machine(const MachineArgs& a);
 
-/// The task values (internal units, Machine::task order) from --pose (and --beta/--gamma/--z).
+/// The task values (internal units, Machine::task order) from --pose and the pose aliases.
 /// Every task coordinate must be given except those in `free` (set to their home value, e.g. the
 /// grid coordinates of a map); unknown or repeated names are errors naming the valid ones. A
 /// given value outside the file's `ranges` is a warning on stderr (check_range()).
@@ -47,8 +60,11 @@ void check_range(const mechanism::Machine& m, std::size_t i, double value, bool 
 /// Closes the loops at `task`, throwing PoseError (exit 3) with the pose in file units.
 mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::vector<double>& task);
 
-/// "beta = 30 deg, gamma = 0 deg, z = 400 mm" for the task values.
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task);
+/// "beta = 30 deg, gamma = 0 deg, z = 400 mm" for the task values (internal units), in file units
+/// with 6 significant digits: the one place a pose is printed from task values. The coordinates
+/// in `skip` (task indices) are left out.
+std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task,
+                          const std::vector<std::size_t>& skip = {});
 
 /// A map's grid along one task coordinate: "name=FROM:TO:N" (file units), "name=N" or "name" (the
 /// file's range, N or 41 points) -> (task index, values in internal units). The ends are checked

@@ -16,6 +16,7 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/machine_format1.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
+#include "pkm/machines/ptt3_2r/file.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
 #include "pkm/machines/ptt3_2r/machining.hpp"
@@ -38,7 +39,7 @@ double rel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).
 TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongATrajectory) {
   const auto res = machines::resolve("3ptt-2r");
   const mech::Machine& m = res.machine;
-  const ptt::Model& pm = *res.ptt3_2r;
+  const ptt::Model pm = ptt::Model::defaults();
   const dyn::MachineModel model = dyn::dynamics_model(m);
   mech::PoseData d;
   mech::reset_to_home(m, d);
@@ -377,7 +378,7 @@ TEST(MachineDynamics, PointMassOnATranslatingPlatformIsTheTextbookJacobianTransp
     mech::PoseData d;
     mech::reset_to_home(m, d);
     const Eval e = evaluate(m, model, d, x, xd, xdd);
-    const ptt::Kinematics k = ptt::inverse_kinematics_checked(*res.ptt3_2r, ptt::Vec5(x[0], x[1], x[2], x[3], x[4]));
+    const ptt::Kinematics k = ptt::inverse_kinematics_checked(ptt::Model::defaults(), ptt::Vec5(x[0], x[1], x[2], x[3], x[4]));
     const Vec3 f = b.mass * (xdd.head<3>() - m.gravity);
     const Vec3 tau_s = k.J.transpose().lu().solve(f);
     EXPECT_LT((e.tau.head<3>() - tau_s).norm(), test::tol::roundoff * 1e2 * tau_s.norm()) << e.tau.transpose();
@@ -406,7 +407,7 @@ TEST(MachineDynamics, Format1Ptt3EqualsTheDedicatedModelAlongTheMachiningCasesAn
   // in the velocity-product part, small next to the others; the issue asks for 1e-9)
   const auto res = machines::resolve("3ptt-2r");
   const mech::Machine& m = res.machine;
-  const ptt::Model& pm = *res.ptt3_2r;
+  const ptt::Model pm = ptt::Model::defaults();
   const dyn::MachineModel model = dyn::dynamics_model(m);
   double worst = 0;
   auto compare = [&](const ptt::Vec5& x, const ptt::Vec5& xd, const ptt::Vec5& xdd, const Vec3& F, mech::PoseData& d) {
@@ -461,7 +462,7 @@ TEST(AnyMachineMachining, Format1Ptt3FollowsTheBenchmarkAsTheDedicatedModelDoes)
   double worst_x = 0, worst_tau = 0, worst_res = 0;
   for (const auto& name : machining::case_names()) {
     const auto mc = machining::named_case(name);
-    const auto ref = ptt::simulate(*res.ptt3_2r, mc);
+    const auto ref = ptt::simulate(ptt::Model::defaults(), mc);
     const auto any = machining::simulate_any(res.machine, mc, Vec3::Zero(), true);
     ASSERT_EQ(ref.size(), any.size());
     std::size_t compared = 0;
@@ -552,8 +553,8 @@ TEST(MachineDynamics, ADedicated3Ptt2RFileMeansTheSameMachineThroughTheGenericPa
     f << text;
   }
   const auto res = machines::resolve(path);
+  const ptt::Model dedicated = ptt::load_file(path);  // the reference: the dedicated model of the same file
   std::remove(path.c_str());
-  ASSERT_TRUE(res.ptt3_2r.has_value());
   const mech::Machine& m = res.machine;
   const dyn::MachineModel model = dyn::dynamics_model(m);
   std::mt19937 g(31);
@@ -568,7 +569,7 @@ TEST(MachineDynamics, ADedicated3Ptt2RFileMeansTheSameMachineThroughTheGenericPa
     W << F, Vec3::Zero();
     const Eval e = evaluate(m, model, d, x, xd, xdd, W);
     const ptt::Vec5 xv(x[0], x[1], x[2], x[3], x[4]);
-    const ptt::InverseDynamics ref = ptt::inverse_dynamics_checked(*res.ptt3_2r, xv, xd, xdd, F);
+    const ptt::InverseDynamics ref = ptt::inverse_dynamics_checked(dedicated, xv, xd, xdd, F);
     const Eigen::VectorXd tr = ref.tau.total;
     worst = std::max(worst, rel(e.tau, tr));
   }

@@ -84,16 +84,35 @@ TEST(Equivalence, Format1UprPruEqualsDedicatedAtRandomPoses) {
   }
 }
 
-TEST(Equivalence, DedicatedFileAndSetReachBothModels) {
-  // --set of the dedicated model's own parameters changes both descriptions alike
+TEST(Equivalence, SetReachesTheDescriptionAndTheAccelerator) {
+  // --set of the dedicated model's own parameters changes the description as it changes the
+  // dedicated model, and the accelerator (built from the description's parameters) follows
   const auto r = machines::resolve("2upr-pru", {{"l1", 150.0}, {"d_upr", 80.0}});
-  ASSERT_TRUE(r.upr_pru);
   ASSERT_TRUE(r.accelerator);
-  EXPECT_EQ(r.upr_pru->l1, 150.0);
-  expect_upr_equal(r, *r.upr_pru, {{0.2, -0.3, 380}, (Vec6() << 1, 2, 3, 400, 500, 600).finished()});
+  up::Model model = up::Model::table1();
+  model.l1 = 150.0;
+  model.upr_section = beam::Section::solid_circle(80.0);
+  const UprCase c{{0.2, -0.3, 380}, (Vec6() << 1, 2, 3, 400, 500, 600).finished()};
+  expect_upr_equal(r, model, c);
+  const auto& m = r.machine;
+  workspace::VsiMapRequest req;
+  req.outer = m.task_index("beta");
+  req.inner = m.task_index("gamma");
+  req.task.assign(3, 0.0);
+  req.task[static_cast<std::size_t>(m.task_index("z"))] = c.pose.z;
+  req.W_o = c.W;
+  req.outer_values = {-0.3, 0.2};
+  req.inner_values = {-0.3, 0.1, 0.25};
+  const auto fast = workspace::vsi_map(m, req, {}, r.accelerator.get());
+  const auto slow = workspace::vsi_map_generic(m, req);
+  ASSERT_EQ(fast.size(), slow.size());
+  for (std::size_t k = 0; k < fast.size(); ++k) {
+    ASSERT_EQ(slow.status[k], PoseStatus::ok) << k;
+    ASSERT_EQ(fast.status[k], PoseStatus::ok) << k;
+    EXPECT_LT(std::abs(fast.value[k] - slow.value[k]) / slow.value[k], kEquivalence) << "pose " << k;
+  }
   // a parameter the dedicated model does not have: the generic path alone
   const auto g = machines::resolve("2upr-pru", {{"z0", 350.0}});
-  EXPECT_FALSE(g.upr_pru);
   EXPECT_FALSE(g.accelerator);
 }
 
@@ -134,9 +153,8 @@ TEST(Equivalence, MapKernelEqualsGenericMap) {
 
 TEST(Equivalence, Format1PttParallelPartEqualsDedicatedKinematics) {
   const auto r = machines::resolve("3ptt-2r");
-  ASSERT_TRUE(r.ptt3_2r);
   const auto& m = r.machine;
-  const auto& model = *r.ptt3_2r;
+  const auto model = ptt::Model::defaults();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> xy(-150, 150), z(300, 500), th(-1.0, 1.0);
   int checked = 0;

@@ -106,4 +106,14 @@ struct Mobility {
 };
 Mobility mobility(const Machine& m);
 
+/// The task coordinates must parametrise the motion the limbs allow at home: the counts of the
+/// mobility check can agree while a task coordinate is one the limbs fix (a Tricept-like machine
+/// with task [x, y, z, a, c] whose central leg blocks c). `d` is the home configuration and
+/// `limbs` its stiffness_limbs(); the test is the rank (SVD, relative 1e-8) of the task
+/// coordinates' rates over the platform twists the limbs leave free. Throws InvalidInput naming
+/// the coordinates, prefixed with `what` (the machine's origin); no test when the angles are
+/// degenerate at home or the counts differ (the mobility check reports those).
+void check_task_coordinates(const Machine& m, const PoseData& d, const std::vector<stiffness::Limb>& limbs,
+                            const std::string& what);
+
 }  // namespace pkm::mechanism

@@ -1,6 +1,8 @@
 // Loader of dedicated 3PTT-2R machine files (keys: include/pkm/machines/ptt3_2r/file.hpp).
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "pkm/core/units.hpp"
 #include "../../io/yaml_reader.hpp"
 #include "pkm/machines/ptt3_2r/file.hpp"
@@ -102,6 +104,95 @@ Model load_file(const std::string& path) {
   }
   r.finish_and_validate(m);
   return m;
+}
+
+const std::vector<Format1Field<Model>>& format1_fields() {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  static const std::vector<Format1Field<Model>> t{
+      {"a1", "geometry.screw_angles[0]", "deg", [](const Model& m) { return m.screw_angle[0] / units::deg; },
+       [](Model& m, double v) { m.screw_angle[0] = v * units::deg; }},
+      {"a2", "geometry.screw_angles[1]", "deg", [](const Model& m) { return m.screw_angle[1] / units::deg; },
+       [](Model& m, double v) { m.screw_angle[1] = v * units::deg; }},
+      {"a3", "geometry.screw_angles[2]", "deg", [](const Model& m) { return m.screw_angle[2] / units::deg; },
+       [](Model& m, double v) { m.screw_angle[2] = v * units::deg; }},
+      {"screw_radius", "geometry.screw_radius", "mm", [](const Model& m) { return m.screw_radius; },
+       [](Model& m, double v) { m.screw_radius = v; }},
+      {"saddle_offset", "geometry.saddle_offset", "mm", [](const Model& m) { return m.saddle_offset; },
+       [](Model& m, double v) { m.saddle_offset = v; }},
+      {"platform_radius", "geometry.platform_radius", "mm", [](const Model& m) { return m.platform_radius; },
+       [](Model& m, double v) { m.platform_radius = v; }},
+      {"link_length", "geometry.link_length", "mm", [](const Model& m) { return m.link_length; },
+       [](Model& m, double v) { m.link_length = v; }},
+      {"link_radius", "geometry.link_radius", "mm", [](const Model& m) { return m.link_radius; },
+       [](Model& m, double v) { m.link_radius = v; }},
+      {"d2_x", "head.d2[0]", "mm", [](const Model& m) { return m.d2.x(); },
+       [](Model& m, double v) { m.d2.x() = v; }},
+      {"d2_y", "head.d2[1]", "mm", [](const Model& m) { return m.d2.y(); },
+       [](Model& m, double v) { m.d2.y() = v; }},
+      {"d2_z", "head.d2[2]", "mm", [](const Model& m) { return m.d2.z(); },
+       [](Model& m, double v) { m.d2.z() = v; }},
+      {"tip_x", "head.d_tip[0]", "mm", [](const Model& m) { return m.d_tip.x(); },
+       [](Model& m, double v) { m.d_tip.x() = v; }},
+      {"tip_y", "head.d_tip[1]", "mm", [](const Model& m) { return m.d_tip.y(); },
+       [](Model& m, double v) { m.d_tip.y() = v; }},
+      {"tip_z", "head.d_tip[2]", "mm", [](const Model& m) { return m.d_tip.z(); },
+       [](Model& m, double v) { m.d_tip.z() = v; }},
+      {"saddle_mass", "masses.saddle", "kg", [](const Model& m) { return m.saddle_mass / units::kg; },
+       [](Model& m, double v) { m.saddle_mass = v * units::kg; }},
+      {"link_mass", "masses.link", "kg", [](const Model& m) { return m.link_mass / units::kg; },
+       [](Model& m, double v) { m.link_mass = v * units::kg; }},
+      {"platform_mass", "masses.platform", "kg", [](const Model& m) { return m.platform_mass / units::kg; },
+       [](Model& m, double v) { m.platform_mass = v * units::kg; }},
+      {"h1_mass", "head.h1_mass", "kg", [](const Model& m) { return m.h1_mass / units::kg; },
+       [](Model& m, double v) { m.h1_mass = v * units::kg; }},
+      {"h2_mass", "head.h2_mass", "kg", [](const Model& m) { return m.h2_mass / units::kg; },
+       [](Model& m, double v) { m.h2_mass = v * units::kg; }},
+      {"h1_com_x", "head.h1_com[0]", "mm", [](const Model& m) { return m.h1_com.x(); },
+       [](Model& m, double v) { m.h1_com.x() = v; }},
+      {"h1_com_y", "head.h1_com[1]", "mm", [](const Model& m) { return m.h1_com.y(); },
+       [](Model& m, double v) { m.h1_com.y() = v; }},
+      {"h1_com_z", "head.h1_com[2]", "mm", [](const Model& m) { return m.h1_com.z(); },
+       [](Model& m, double v) { m.h1_com.z() = v; }},
+      {"h1_Ixx", "head.h1_inertia[0]", "kg m^2", [](const Model& m) { return m.h1_inertia.x() / units::kg_m2; },
+       [](Model& m, double v) { m.h1_inertia.x() = v * units::kg_m2; }},
+      {"h1_Iyy", "head.h1_inertia[1]", "kg m^2", [](const Model& m) { return m.h1_inertia.y() / units::kg_m2; },
+       [](Model& m, double v) { m.h1_inertia.y() = v * units::kg_m2; }},
+      {"h1_Izz", "head.h1_inertia[2]", "kg m^2", [](const Model& m) { return m.h1_inertia.z() / units::kg_m2; },
+       [](Model& m, double v) { m.h1_inertia.z() = v * units::kg_m2; }},
+      {"h2_com_x", "head.h2_com[0]", "mm", [](const Model& m) { return m.h2_com.x(); },
+       [](Model& m, double v) { m.h2_com.x() = v; }},
+      {"h2_com_y", "head.h2_com[1]", "mm", [](const Model& m) { return m.h2_com.y(); },
+       [](Model& m, double v) { m.h2_com.y() = v; }},
+      {"h2_com_z", "head.h2_com[2]", "mm", [](const Model& m) { return m.h2_com.z(); },
+       [](Model& m, double v) { m.h2_com.z() = v; }},
+      {"h2_Ixx", "head.h2_inertia[0]", "kg m^2", [](const Model& m) { return m.h2_inertia.x() / units::kg_m2; },
+       [](Model& m, double v) { m.h2_inertia.x() = v * units::kg_m2; }},
+      {"h2_Iyy", "head.h2_inertia[1]", "kg m^2", [](const Model& m) { return m.h2_inertia.y() / units::kg_m2; },
+       [](Model& m, double v) { m.h2_inertia.y() = v * units::kg_m2; }},
+      {"h2_Izz", "head.h2_inertia[2]", "kg m^2", [](const Model& m) { return m.h2_inertia.z() / units::kg_m2; },
+       [](Model& m, double v) { m.h2_inertia.z() = v * units::kg_m2; }},
+      {"screw_drive", "drives.screw_reflected_mass", "kg", [](const Model& m) { return m.screw_reflected_mass / units::kg; },
+       [](Model& m, double v) { m.screw_reflected_mass = v * units::kg; }},
+      {"rotor_C", "drives.rotor_inertia_C", "kg m^2", [](const Model& m) { return m.rotor_inertia_C / units::kg_m2; },
+       [](Model& m, double v) { m.rotor_inertia_C = v * units::kg_m2; }},
+      {"rotor_A", "drives.rotor_inertia_A", "kg m^2", [](const Model& m) { return m.rotor_inertia_A / units::kg_m2; },
+       [](Model& m, double v) { m.rotor_inertia_A = v * units::kg_m2; }},
+      {"g", "gravity", "m/s^2", [](const Model& m) { return -m.gravity.z() / units::m; },
+       [](Model& m, double v) { m.gravity = Vec3(0, 0, -v * units::m); }},
+      // the stroke only when the file gives one (optional there); stroke_min is set first
+      {"stroke_min", "limits.stroke[0]", "mm", [](const Model& m) { return m.has_stroke ? m.stroke_min : kNaN; },
+       [](Model& m, double v) {
+         m.stroke_min = v;
+         m.has_stroke = true;
+       }},
+      {"stroke", "limits.stroke[1] - limits.stroke[0]", "mm",
+       [](const Model& m) { return m.has_stroke ? m.stroke_max - m.stroke_min : kNaN; },
+       [](Model& m, double v) {
+         m.stroke_max = m.stroke_min + v;
+         m.has_stroke = true;
+       }},
+  };
+  return t;
 }
 
 }  // namespace pkm::machines::ptt3_2r

@@ -41,4 +41,26 @@ Model load_file(const std::string& path) {
   return m;
 }
 
+const std::vector<Format1Field<Model>>& format1_fields() {
+  static const std::vector<Format1Field<Model>> t{
+      {"l1", "geometry.l1", "mm", [](const Model& m) { return m.l1; }, [](Model& m, double v) { m.l1 = v; }},
+      {"l2", "geometry.l2", "mm", [](const Model& m) { return m.l2; }, [](Model& m, double v) { m.l2 = v; }},
+      {"l3", "geometry.l3", "mm", [](const Model& m) { return m.l3; }, [](Model& m, double v) { m.l3 = v; }},
+      {"l", "geometry.l", "mm", [](const Model& m) { return m.l; }, [](Model& m, double v) { m.l = v; }},
+      {"d_upr", "limbs.upr.d", "mm", [](const Model& m) { return m.upr_section.d; },
+       [](Model& m, double v) { m.upr_section = beam::Section::solid_circle(v); }},
+      {"E_upr", "limbs.upr.E", "MPa", [](const Model& m) { return m.upr_material.E; },
+       [](Model& m, double v) { m.upr_material.E = v; }},
+      {"G_upr", "limbs.upr.G", "MPa", [](const Model& m) { return m.upr_material.G; },
+       [](Model& m, double v) { m.upr_material.G = v; }},
+      {"d_pru", "limbs.pru.d", "mm", [](const Model& m) { return m.pru_section.d; },
+       [](Model& m, double v) { m.pru_section = beam::Section::solid_circle(v); }},
+      {"E_pru", "limbs.pru.E", "MPa", [](const Model& m) { return m.pru_material.E; },
+       [](Model& m, double v) { m.pru_material.E = v; }},
+      {"G_pru", "limbs.pru.G", "MPa", [](const Model& m) { return m.pru_material.G; },
+       [](Model& m, double v) { m.pru_material.G = v; }},
+  };
+  return t;
+}
+
 }  // namespace pkm::machines::upr_pru

@@ -16,6 +16,7 @@
 ///             (kg m^2), each optional, default 0
 #include <string>
 
+#include "pkm/machines/dedicated.hpp"
 #include "pkm/machines/ptt3_2r/model.hpp"
 
 namespace pkm::machines::ptt3_2r {
@@ -24,5 +25,12 @@ namespace pkm::machines::ptt3_2r {
 /// InvalidInput listing every problem with line:column (missing key, non-number, non-positive
 /// length or mass, unknown key) and validates the model.
 Model load_file(const std::string& path);
+
+/// The dedicated file in format-1 terms: each row a parameter of machines/3ptt-2r.yaml, the key
+/// of the dedicated file that gives it, and its unit. Not carried: the Hooke bend limit (a cone,
+/// where the format-1 file bounds each U angle), the link spacing (stiffness only in the format-1
+/// file: the parallelogram's two rods move alike), workspace_radius and stroke_length
+/// (informative); the stroke only when the file gives one.
+const std::vector<Format1Field<Model>>& format1_fields();
 
 }  // namespace pkm::machines::ptt3_2r
