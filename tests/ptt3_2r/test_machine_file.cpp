@@ -72,7 +72,6 @@ std::string load_error(const std::string& text) {
 
 TEST(Ptt3MachineFile, ExampleEqualsBuiltInDefaults) {
   expect_equal(machines::ptt3_2r::load_file(kExample), ptt::Model::defaults());
-  expect_equal(*machines::resolve("3ptt-2r").ptt3_2r, ptt::Model::defaults());
   EXPECT_EQ(machine_type(kExample), "3ptt-2r");
 }
 

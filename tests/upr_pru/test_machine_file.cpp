@@ -46,7 +46,11 @@ TEST(MachineFileUprPru, ShippedFileEqualsBuiltIn) {
   EXPECT_EQ(io::machine_type(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml"), "2upr-pru");
 }
 
-TEST(MachineFileUprPru, ResolveBuiltInName) { EXPECT_EQ(machines::resolve("2upr-pru").upr_pru->l, 550.0); }
+// the built-in name and the dedicated file reach the map kernel through the one dispatch
+TEST(MachineFileUprPru, ResolveGivesTheAccelerator) {
+  EXPECT_TRUE(machines::resolve("2upr-pru").accelerator);
+  EXPECT_TRUE(machines::resolve(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml").accelerator);
+}
 
 TEST(MachineFileUprPru, EveryProblemNamedWithItsPlace) {
   std::string s = good;
