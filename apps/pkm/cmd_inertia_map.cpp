@@ -166,10 +166,8 @@ void check_finite(const Grid& G, const std::vector<Cell>& cells, const std::vect
 std::string fixed_text(const Grid& G) {
   const mech::Machine& m = G.m;
   const std::vector<double>& task = G.task;
-  std::string fixed;
-  for (std::size_t t = 0; t < m.task.size(); ++t)
-    if (t != G.ia && t != G.ib) fixed += fmt::format(", {} = {:g} {}", m.task[t].name, task[t] / task_scale(m, t), task_unit(m, t));
-  return fixed;
+  const std::string others = describe_task(m, task, {G.ia, G.ib});
+  return others.empty() ? "" : ", " + others;
 }
 
 /// The grid in every requested form: coordinates, coupling, eigenvalues, drive inertias, status.
@@ -367,7 +365,7 @@ const Command reg([](CLI::App& app) {
       "inertia-map",
       "Maps of the dynamic coupling of a machine with masses over two task coordinates: the largest normalised "
       "coupling of M(x), its extreme eigenvalues and the inertia each drive feels");
-  add_machine_flags(sub, opt->machine, "", false);
+  add_machine_flags(sub, opt->machine, false);
   sub->add_option("--grid", opt->grid,
                   "NAME=FROM:TO:N (mm or deg), twice: the map's two task coordinates; NAME=N or NAME alone: over the "
                   "file's range of NAME, N (default 41) points")

@@ -55,6 +55,12 @@ TEST(MachineFileUprPru, ShippedFileGivesThePublishedTable1) {
   EXPECT_EQ(io::machine_type(path), "2upr-pru");
 }
 
+// the built-in name and the dedicated file reach the map kernel through the one dispatch
+TEST(MachineFileUprPru, ResolveGivesTheAccelerator) {
+  EXPECT_TRUE(machines::resolve("2upr-pru").accelerator);
+  EXPECT_TRUE(machines::resolve(std::string(PKM_SOURCE_DIR) + "/machines/dedicated/2upr-pru.yaml").accelerator);
+}
+
 TEST(MachineFileUprPru, EveryProblemNamedWithItsPlace) {
   std::string s = good;
   s.replace(s.find("l: 550"), 6, "l: -550");
