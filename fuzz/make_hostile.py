@@ -100,3 +100,45 @@ cli_cases["range-1e5"] = b"\x02-1:1:100000"
 cli_cases["list-1e5"] = b"\x00" + b"1," * 100_000 + b"1"
 for name, data in cli_cases.items():
     write("cli_args", name, data)
+
+# Issue 17: the classes a hostile user found, as format-1 inputs (written as hostile17-*):
+# limbs with more freedoms than the fixed-size rank tests hold, names and bytes that are not
+# UTF-8, a second YAML document, extreme magnitudes, and the 3-PRS with every length scaled by
+# s (class 4: the similarity law; tests/mechanism/test_similarity.cpp checks the numbers).
+PRS = open("machines/3-prs.yaml").read()
+
+
+def write17(name, data):
+    os.makedirs("fuzz/corpus/format1", exist_ok=True)
+    with open(f"fuzz/corpus/format1/hostile17-{name}", "wb") as f:
+        f.write(data.encode() if isinstance(data, str) else data)
+
+
+def prs_scaled(s):
+    import re
+    t = PRS
+    for p in ("rb", "rp", "L", "s0", "leg_d", "leg_t"):
+        t = re.sub(rf"^(  {p}: )([0-9.e+-]+)", lambda m: m.group(1) + repr(float(m.group(2)) * s), t, count=1, flags=re.M)
+    return t.replace("z: [700, 880]", f"z: [{700 * s!r}, {880 * s!r}]").replace(
+        "limits: [50, 600]", f"limits: [{50 * s!r}, {600 * s!r}]")
+
+
+long_head = ("format: pkm-machine/1\nname: long limb\npose: {rotation: [[a, x], [b, y], [c, z]], task: [z]}\n"
+             "home: {x: 0, y: 0, z: 100, a: 0, b: 0, c: 0}\nlimbs:\n  - name: snake\n    joints:\n")
+cases17 = {
+    "r25.yaml": long_head + "".join(f"      - {{name: R{i}, type: R, at: [0, 0, {4 * i}], axis: [1, 0, 0]}}\n" for i in range(25)),
+    "s9.yaml": long_head + "".join(f"      - {{name: S{i}, type: S, at: [0, 0, {4 * i}]}}\n" for i in range(9)),
+    "latin1-name.yaml": DEMO.replace("name: leg1", "name: leg\xe91").encode("latin-1"),
+    "overlong-utf8.yaml": DEMO.encode().replace(b"name: leg1", b"name: leg\xc0\xaf1"),
+    "second-document.yaml": DEMO + "---\nformat: pkm-machine/1\nname: another\n",
+    "axis-1e300.yaml": DEMO.replace("axis: [0, 1, 0]}", "axis: [0, 1e300, 0]}"),
+    "axis-1e-200.yaml": DEMO.replace("axis: [0, 1, 0]}", "axis: [0, 1e-200, 0]}"),
+    "point-1e200.yaml": DEMO.replace("\nhome: {x: 0", "\npoint: [1e200, 0, 0]\nhome: {x: 0", 1),
+    "h-1e300.yaml": DEMO.replace("h: 300,", "h: 1e300,", 1),
+    "E-1e-300.yaml": DEMO.replace("E: 210000, G: 80000", "E: 1e-300, G: 4e-301"),
+    "E-1e300.yaml": DEMO.replace("E: 210000, G: 80000", "E: 1e300, G: 4e299"),
+}
+for s in (1e-12, 1e-6, 1e6, 1e9, 1e13):
+    cases17[f"3prs-scaled-{s:g}.yaml"] = prs_scaled(s)
+for name, data in cases17.items():
+    write17(name, data)

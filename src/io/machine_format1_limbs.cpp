@@ -236,7 +236,9 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
       return e.joint < 0 || points_ok[static_cast<std::size_t>(e.joint)];
     };
     const double L = (to->second - from->second).norm();
-    if (known(s.from) && known(s.to) && !(L > 1e-9)) {
+    // relative to the ends' distances from the base origin (the rounding of their coordinates),
+    // not 1e-9 mm: a segment of a machine scaled down to 1 um is still a segment
+    if (known(s.from) && known(s.to) && !(L > 1e-9 * std::max(to->second.norm(), from->second.norm()))) {
       r.problem(node, fmt::format("'{}' has zero length at home (from and to are the same point)", where));
       good = false;
     } else if (known(s.from) && known(s.to)) {

@@ -140,21 +140,29 @@ io::Parameters merged(io::Parameters base, const io::Parameters& set) {
 /// machine with task [x, y, z, a, c] whose central leg blocks c).
 void check_task_coordinates(const Resolved& r, const mechanism::PoseData& d, const std::vector<stiffness::Limb>& limbs) {
   const auto& m = r.machine;
+  // in the scaled coordinates of the rank tests, about the platform origin p with the machine's
+  // length L: wrenches [L f; m_p], twists [v_p / L; w] (reciprocal: the same work), each wrench
+  // of unit size, so that the test reads a machine scaled by s as the same machine (about O and
+  // unscaled, the moments of a 1 km machine's forces drowned the forces themselves)
+  const double L = mechanism::machine_size(m);
   Eigen::Matrix<double, 6, Eigen::Dynamic> Cw(6, 0);
   for (std::size_t i = 0; i < limbs.size() && i < m.limbs.size(); ++i) {
     const Eigen::Index first = m.limbs[i].actuated >= 0 ? 1 : 0;  // the actuation wrench comes first
     for (Eigen::Index c = first; c < limbs[i].W_O.cols(); ++c) {
+      const Vec6 W = limbs[i].W_O.col(c);
+      Vec6 Ws;
+      Ws << L * W.head<3>(), W.tail<3>() - d.p.cross(W.head<3>());
       Cw.conservativeResize(6, Cw.cols() + 1);
-      Cw.col(Cw.cols() - 1) = limbs[i].W_O.col(c);
+      Cw.col(Cw.cols() - 1) = Ws.normalized();
     }
   }
-  const auto free_twists = spatial::reciprocal_wrenches(Cw);  // twists [v_O; w] doing no work on them
+  const auto free_twists = spatial::reciprocal_wrenches(Cw);  // scaled twists [v_p / L; w] doing no work on them
   std::vector<int> rows;
   for (const auto& t : m.task)
     if (t.pose_index >= 0) rows.push_back(t.pose_index);
   if (rows.empty() || free_twists.cols() != static_cast<Eigen::Index>(rows.size())) return;
-  // rate of each pose coordinate per platform twist: x, y, z of p from v_p = v_O + w x p; the
-  // angles from w = A(angles) angle rates, A's columns the rotation axes in B
+  // rate of each pose coordinate per scaled platform twist: x, y, z of p from v_p (L times the
+  // first three); the angles from w = A(angles) angle rates, A's columns the rotation axes in B
   Mat3 A;
   Mat3 Rk = Mat3::Identity();
   for (int k = 0; k < 3; ++k) {
@@ -169,7 +177,6 @@ void check_task_coordinates(const Resolved& r, const mechanism::PoseData& d, con
     const int k = rows[i];
     if (k < 3) {
       g.head<3>() = Vec3::Unit(k);
-      g.tail<3>() = d.p.cross(Vec3::Unit(k));
     } else {
       g.tail<3>() = Ainv.row(k - 3).transpose();
     }

@@ -2,6 +2,7 @@
 // of PoseData and the quantities read off a configuration (o, actuator values).
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
@@ -81,11 +82,13 @@ void frame_and_motion(const Joint& J, const Motion& G, const double* v, JointFra
 
 double machine_length(const Machine& m) {
   const Vec3 p0 = m.home.head<3>();
-  double L = 1.0;
+  double L = 0.0;
   for (const auto& limb : m.limbs)
     for (const auto& J : limb.joints)
       if (J.has_point()) L = std::max(L, (J.at - p0).norm());
-  return L;
+  // (no floor of 1 mm: a machine of 1 um would be scaled as one of 1 mm, its rotations counted
+  // 1000 times too little in the closure residual and the rank tests)
+  return L > 0 && std::isfinite(L) ? L : 1.0;
 }
 
 int twist_rank(const LimbTwists& S) {
@@ -119,7 +122,7 @@ bool clearly_independent(const LimbTwists& S) {
 void limb_ranks(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col, const Vec3& c,
                 double L, int& rank_all, int& rank_passive) {
   LimbTwists S(6, T.cols());
-  for (Eigen::Index k = 0; k < T.cols(); ++k) S.col(k) = scaled_twist(T.col(k), c, L);
+  for (Eigen::Index k = 0; k < T.cols(); ++k) S.col(k) = rank_column(T.col(k), c, L);
   if (clearly_independent(S)) {
     // every subset of independent columns is independent
     rank_all = static_cast<int>(S.cols());

@@ -5,7 +5,9 @@
 //   p_i - p = 0,  L log(R_i R^T) = 0,  with  (R_i, p_i) = G_i(theta) applied to the home pose,
 // L the machine length (so the residual is in mm). Allocation-free once PoseData is sized.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "pkm/core/units.hpp"
@@ -328,7 +330,7 @@ bool boundary_singular(const Machine& m, PoseData& d, Work& w, const std::vector
     const LimbLayout& lay = w.limbs[i];
     if (lay.rank_all == 0) continue;
     Scaled A(lay.freedoms, 6);
-    for (int k = 0; k < lay.freedoms; ++k) A.row(k) = scaled_twist(w.T.col(lay.offset + k), d.p, w.L).transpose();
+    for (int k = 0; k < lay.freedoms; ++k) A.row(k) = rank_column(w.T.col(lay.offset + k), d.p, w.L).transpose();
     const Eigen::JacobiSVD<Scaled> svd(A);
     const auto& sv = svd.singularValues();
     const double ratio = sv(lay.rank_all - 1) / std::max(sv(0), 1e-300);
@@ -432,6 +434,19 @@ bool check_limits(const Machine& m, PoseData& d, const std::vector<double>& task
   return true;
 }
 
+/// The closure tolerance used for a machine whose coordinates are of size `scale` (mm: its
+/// length plus the distance of the platform origin from the base origin at home): the given
+/// tolerance (1e-11 mm by default) between 100 mm and 2.8 m, where it lies between 16 eps and
+/// 1e-13 of the scale, and clamped to those relative bounds outside, so that a machine scaled by
+/// s closes to the same relative residual: never below what rounding of its coordinates allows
+/// (1e-11 mm on a 300 m machine is below eps times its size, and every pose but home was
+/// unreachable), never coarser than 1e-13 of its size (1e-11 mm on a 1 um machine is 1e-5 of it).
+/// Every gallery machine (400 mm .. 2.1 m) is in the band: unchanged there.
+double closure_tolerance(double tolerance, double scale) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  return std::min(std::max(tolerance, 16 * eps * scale), 1e-13 * scale);
+}
+
 }  // namespace
 
 PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseData& d, const ClosureOptions& opt) {
@@ -443,6 +458,8 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
       throw InvalidInput(fmt::format("close_loops: task coordinate {} is not finite", m.task[i].name));
   if (!sized_for(m, d)) reset_to_home(m, d);
   Work& w = *d.work;
+  ClosureOptions opt_scaled = opt;
+  opt_scaled.tolerance = closure_tolerance(opt.tolerance, w.L + w.p_home.norm());
   d.iterations = 0;
   for (std::size_t i = 0; i < task.size(); ++i)
     if (m.task[i].head_joint >= 0) d.head[static_cast<std::size_t>(m.task[i].head_joint)] = task[i];
@@ -512,7 +529,7 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
       const double t0 = w.task_start(static_cast<Eigen::Index>(i));
       d.pose(pi) = s_try == 1.0 ? task[i] : t0 + s_try * (task[i] - t0);
     }
-    if (newton(m, d, w, opt)) {
+    if (newton(m, d, w, opt_scaled)) {
       s = s_try;
       w.theta_acc = w.theta;
       w.pose_acc = d.pose;
@@ -534,7 +551,7 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
     Eigen::Index worst = 0;
     w.limb_residual.maxCoeff(&worst);
     const double worst_r = w.limb_residual(worst);
-    if (boundary_singular(m, d, w, task, opt)) {
+    if (boundary_singular(m, d, w, task, opt_scaled)) {
       w.theta = w.theta_start;
       d.pose = w.pose_start;
       d.p = d.pose.head<3>();

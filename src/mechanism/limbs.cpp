@@ -111,11 +111,18 @@ std::vector<stiffness::Limb> stiffness_limbs(const Machine& m, const PoseData& d
     const auto nw = out_limb.W_O.cols();
     bool regular = !out_limb.segments.empty() || !out_limb.springs.empty();
     if (regular) {
-      const Eigen::MatrixXd C = stiffness::limb_compliance(out_limb);
-      const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
-      regular = ldlt.info() == Eigen::Success;
-      for (Eigen::Index k = 0; regular && k < nw; ++k)
-        regular = ldlt.vectorD()(k) > 1e-12 * C.diagonal().cwiseAbs().maxCoeff();
+      // with unit diagonal first (a unit force and a unit couple of the basis have compliances
+      // in ratio ~1/length^2: against the largest diagonal entry, a 1 um machine's forces would
+      // count as uncarried)
+      Eigen::MatrixXd C = stiffness::limb_compliance(out_limb);
+      const Eigen::VectorXd dg = C.diagonal().cwiseAbs().cwiseSqrt();
+      regular = (dg.array() > 0).all() && dg.allFinite();
+      if (regular) {
+        C = dg.cwiseInverse().asDiagonal() * C * dg.cwiseInverse().asDiagonal();
+        const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
+        regular = ldlt.info() == Eigen::Success;
+        for (Eigen::Index k = 0; regular && k < nw; ++k) regular = ldlt.vectorD()(k) > 1e-12;
+      }
     }
     if (!regular)
       throw InvalidInput(fmt::format(

@@ -4,6 +4,7 @@
 // mobility.
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "pkm/mechanism/pose.hpp"
@@ -96,7 +97,8 @@ inline constexpr int kMaxLimbFreedoms = max_limb_freedoms;
 using LimbTwists = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxLimbFreedoms>;
 
 /// A length of the machine (mm): the largest distance of a joint point from the platform origin
-/// at home, at least 1. Rotations are scaled by it in the closure residual and rank tests.
+/// at home (1 when every point is at that origin). Rotations are scaled by it in the closure
+/// residual and rank tests; no floor, so that a machine scaled by s is solved as the same machine.
 double machine_length(const Machine& m);
 
 /// Scaled form of a twist about O for rank tests: [v_c / L; w], v_c its velocity at c.
@@ -111,6 +113,24 @@ inline Vec6 unscaled_wrench(const Vec6& Ws_c, const Vec3& c, double L) {
   W.head<3>() = Ws_c.head<3>() / L;
   W.tail<3>() = Ws_c.tail<3>() + c.cross(W.head<3>());
   return W;
+}
+
+/// The scaled twist as a column of a rank test: a slide (a twist without rotation: a P joint, the
+/// slide of a C) counted per machine length of travel (within a factor 2), as a rotation counts
+/// per radian, so that
+/// every column has a size of order one at any scale of the machine (scaled_twist() alone gives
+/// a slide the size 1/L: below the rank tolerance beside the rotations once L passes ~1e9 mm).
+/// Scaling a column changes neither the rank nor the reciprocal (null) space; `k` is the factor
+/// applied (for the actuation wrench's unit work): for a slide the power of two in (L/2, L], so
+/// that the scaling is exact and the QR of the wrench basis rounds as without it (the results of
+/// every machine that was solved before are the same to the last bit), else 1.
+inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L, double& k) {
+  k = T_O.tail<3>().isZero(0.0) ? std::ldexp(1.0, std::ilogb(L)) : 1.0;
+  return k == 1.0 ? scaled_twist(T_O, c, L) : Vec6(scaled_twist(T_O, c, L) * k);
+}
+inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L) {
+  double k;
+  return rank_column(T_O, c, L, k);
 }
 
 /// Relative singular-value tolerance of every rank test on scaled twists.

@@ -42,9 +42,12 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
                       const Vec3& c, double L, WrenchBasis& s) {
   const auto n = static_cast<int>(T.cols());
   ScaledT A(n, 6), P(n > 0 && actuated_col >= 0 ? n - 1 : n, 6);
+  double k_act = 1;  // rank_column()'s factor on the actuated twist
   for (int q = 0, r = 0; q < n; ++q) {
-    A.row(q) = scaled_twist(T.col(q), c, L).transpose();
+    double k;
+    A.row(q) = rank_column(T.col(q), c, L, k).transpose();
     if (q != actuated_col) P.row(r++) = A.row(q);
+    else k_act = k;
   }
   spatial::ScrewSet Nc, Np;
   s.rank_all = null_space(A, Nc);
@@ -54,11 +57,11 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
   if (s.n_act) {
     s.rank_passive = null_space(P, Np);
     // the part of the reciprocal system of the passive twists that works on the actuated one,
-    // scaled to unit work
+    // scaled to unit work (on the column k_act t: times k_act for unit work on t)
     const Vec6 t = A.row(actuated_col).transpose();
     const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> cw = Np.transpose() * t;
     s.actuation_ok = s.rank_passive == s.rank_all - 1 && cw.squaredNorm() > 0;
-    s.W_O.col(0) = s.actuation_ok ? unscaled_wrench(Np * cw / cw.squaredNorm(), c, L) : Vec6::Zero();
+    s.W_O.col(0) = s.actuation_ok ? unscaled_wrench(Np * cw / (cw.squaredNorm() / k_act), c, L) : Vec6::Zero();
   } else {
     s.rank_passive = s.rank_all;
   }
@@ -80,9 +83,10 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
                      const Vec3& c, double L, WrenchBasis& s) {
   // (n fixed: the loops unroll)
   Mat6 M;
+  double k_act = 1;  // rank_column()'s factor on the actuated twist
   for (int q = 0, r = 0; q < n; ++q)
-    if (q != actuated_col) M.col(r++) = scaled_twist(T.col(q), c, L);
-  if (actuated_col >= 0) M.col(n - 1) = scaled_twist(T.col(actuated_col), c, L);
+    if (q != actuated_col) M.col(r++) = rank_column(T.col(q), c, L);
+  if (actuated_col >= 0) M.col(n - 1) = rank_column(T.col(actuated_col), c, L, k_act);
   // Householder reflections H_k = I - beta_k v_k v_k^T (v_k zero above row k)
   Mat6 V = Mat6::Zero();
   double beta[6];
@@ -137,7 +141,8 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
   s.rank_passive = n - s.n_act;
   s.actuation_ok = true;
   s.W_O.resize(6, s.n_act + 6 - n);
-  if (s.n_act) s.W_O.col(0) = unscaled_wrench(Q.col(n - 1) / M(n - 1, n - 1), c, L);
+  // (M / k_act is exact, k_act a power of two: the same division as without the column's scaling)
+  if (s.n_act) s.W_O.col(0) = unscaled_wrench(Q.col(n - 1) / (M(n - 1, n - 1) / k_act), c, L);
   for (int q = n; q < 6; ++q) s.W_O.col(s.n_act + q - n) = constraint_wrench(Q.col(q), c, L);
   return true;
 }

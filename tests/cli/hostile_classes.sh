@@ -98,4 +98,38 @@ expect_exit 2 "far-point.yaml:8:8: the reference point o lies 1e+200 mm from the
   "$PKM" machine check "$H/far-point.yaml" --no-figure
 expect_exit 2 "its point is beyond 1e+12 mm from the base origin" "$PKM" machine check "$demo" --set h=1e300 --no-figure
 short_stderr 1000 "an error in a 200 kB expression"
+
+# 4. scale: the 3-PRS with every length (geometry, sections, ranges, slide limits) times s is the
+# same machine: the mobility check passes, a pose closes with status ok, the VSI under the
+# corresponding wrench (forces times s^2, moments times s^3) is the one at s = 1 times s^-3, and a
+# map has every pose ok (before: s = 1e3 singular poses, 1e6 a failed mobility check, 1e-6
+# ill-conditioned, 1e-12 zero-length segments)
+scales="1e-12 1e-6 1e-3 1e3 1e6 1e9"
+python3 - "$H" "$SRC/machines/3-prs.yaml" $scales <<'PY'
+import re, sys
+out, src = sys.argv[1], open(sys.argv[2], encoding="utf-8").read()
+for name in sys.argv[3:]:
+    s = float(name)
+    t = src
+    for p in ("rb", "rp", "L", "s0", "leg_d", "leg_t"):
+        t, n = re.subn(rf"^(  {p}: )([0-9.e+-]+)", lambda m: m.group(1) + repr(float(m.group(2)) * s), t, flags=re.M)
+        assert n == 1, p
+    t = t.replace("z: [700, 880]", f"z: [{700 * s!r}, {880 * s!r}]").replace("limits: [50, 600]", f"limits: [{50 * s!r}, {600 * s!r}]")
+    open(f"{out}/3prs-x{name}.yaml", "w", encoding="utf-8").write(t)
+PY
+kappa1=$("$PKM" stiffness --machine "$SRC/machines/3-prs.yaml" --pose z=800,a=5,b=-4 --wrench 0.3,-0.5,1,40,-60,25 --json |
+         python3 -c 'import json, sys; print(json.load(sys.stdin)["vsi"])')
+for s in $scales; do
+  f="$H/3prs-x$s.yaml"
+  z=$(python3 -c "print(repr(800 * $s))")
+  w=$(python3 -c "s = $s; print(','.join(repr(v) for v in (0.3*s*s, -0.5*s*s, s*s, 40*s**3, -60*s**3, 25*s**3)))")
+  expect_exit 0 "mobility: 6 - rank of the constraint wrenches at home (3) = 3" "$PKM" machine check "$f" --no-figure
+  expect_exit 0 '"status": "ok"' "$PKM" stiffness --machine "$f" --pose "z=$z,a=5,b=-4" --wrench "$w" --json
+  python3 -c "import json, sys; k = json.load(open(sys.argv[1]))['vsi']; d = abs(k * $s**3 - $kappa1) / $kappa1
+sys.exit(0 if d < 1e-11 else 'VSI of the 3-PRS scaled by $s: %r, times s^3 off by %.2g relative' % (k, d))" "$TMP/stdout" ||
+    fails=$((fails + 1))
+  expect_exit 0 "vsi.csv" "$PKM" vsi-map --machine "$f" --grid a=-25:25:3 --grid b=-25:25:3 --pose "z=$z" --wrench "$w" \
+    --out "$H/map-x$s" --no-figures
+  grep -qE "vsi.csv +[^ ]+ +[^ ]+ +[^ ]+ +100.0 " "$TMP/stdout" || { echo "FAIL: a map of the 3-PRS scaled by $s has poses not ok"; cat "$TMP/stdout"; fails=$((fails + 1)); }
+done
 finish
