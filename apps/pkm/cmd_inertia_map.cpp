@@ -56,7 +56,7 @@ void run(const Options& o) {
   if (a == b) throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(a)].name));
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
   const std::vector<double> task = task_values(m, margs, {m.task[ia].name, m.task[ib].name});
-  // the same closure per pose as a generic VSI map: its estimate
+  // the same closure per pose as a generic VSI map, and the mass matrix: its estimate
   machines::Resolved generic = r;
   generic.accelerator.reset();
   VsiMapRequest est;
@@ -66,7 +66,7 @@ void run(const Options& o) {
   est.figures = !o.no_figures;
   const io::Formats formats = io::parse_formats(o.format);
   est.formats = formats;
-  check_map_budget(estimate_vsi_maps(est), o.force, "inertia-map");
+  check_map_budget(estimate_vsi_maps(est, kInertiaSecondsPerPoseLimb), o.force, "inertia-map");
   install_interrupt_handlers();
   io::StagedDir out(o.out);
   const auto t0 = std::chrono::steady_clock::now();

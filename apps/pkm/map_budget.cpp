@@ -10,7 +10,7 @@
 
 namespace pkm::cli {
 
-MapEstimate estimate_vsi_maps(const VsiMapRequest& req) {
+MapEstimate estimate_vsi_maps(const VsiMapRequest& req, double seconds_per_pose_limb) {
   MapEstimate e;
   e.outer = req.outer_values.size();
   e.inner = req.inner_values.size();
@@ -27,17 +27,9 @@ MapEstimate estimate_vsi_maps(const VsiMapRequest& req) {
   e.volume_csv = req.volume && req.formats.csv;
   if (e.whole_grid) e.bytes += total * kWholeGridBytesPerPose;
   if (e.volume_csv) e.bytes += total * (kMapBytesPerPose - 12);
-  double limbs = 1, unknowns = 6;
-  if (req.machine) {
-    const auto& m = req.machine->machine;
-    limbs = static_cast<double>(std::max<std::size_t>(1, m.limbs.size()));
-    unknowns = 6.0 - m.parallel_task_count();
-    for (const auto& L : m.limbs)
-      for (const auto& J : L.joints) unknowns += mechanism::freedoms(J.type);
-  }
-  e.seconds_per_pose = e.accelerated ? kAcceleratedSecondsPerPose
-                                     : limbs * kGenericSecondsPerPoseLimb +
-                                           unknowns * unknowns * unknowns * kGenericSecondsPerUnknown3;
+  double limbs = 1;
+  if (req.machine) limbs = static_cast<double>(std::max<std::size_t>(1, req.machine->machine.limbs.size()));
+  e.seconds_per_pose = e.accelerated ? kAcceleratedSecondsPerPose : limbs * seconds_per_pose_limb;
   e.seconds = total * e.seconds_per_pose / e.threads;
   return e;
 }

@@ -9,19 +9,23 @@ namespace pkm::cli {
 
 // ---- per-pose costs: the only place these constants live ----
 // Time, seconds per pose on one core. The generic path (loop closure + limbs + K + VSI,
-// src/workspace/vsi_map.cpp) costs a part per limb (its chain, wrench systems and compliance)
-// and a part that grows with the cube of the closure's unknowns n = free pose coordinates +
-// every joint freedom (the dense normal equations, factorised at each Newton iteration):
-//   t = limbs * kGenericSecondsPerPoseLimb + n^3 * kGenericSecondsPerUnknown3.
-// Per limb: measured 2026-12-15 on this project's 2-core machine as the user time of
-// `OMP_NUM_THREADS=1 pkm vsi-map --no-figures` over 100 x 100 poses: 3-PRS 52 us (3 limbs),
-// 3PTT-2R 58 us (3), Tricept 82 us (4), Stewart 174 us (6), i.e. 17-29 us per limb; 30 us is
-// used. Cubic part: one pose of a 400-limb machine (6 actuated UPS + passive UPS, n = 2406)
-// took 17 s (issue 17), 1.2e-9 s * n^3; for the Stewart (n = 36) it adds 0.06 us. The
-// dedicated 2-UPR-PRU kernel: 0.59 us (docs/speed.md, per-pose VSI, 1 thread; the mirrored path
-// over a symmetric gamma grid is faster still).
-inline constexpr double kGenericSecondsPerPoseLimb = 30e-6;
-inline constexpr double kGenericSecondsPerUnknown3 = 1.2e-9;
+// src/workspace/vsi_map.cpp) costs a part per limb: its chain, wrench systems and compliance,
+// and its block of the closure's normal equations, which are block-sparse by limb (factored
+// limb by limb, the shared free coordinates on their Schur complement), so the whole is linear
+// in the limb count:  t = limbs * kGenericSecondsPerPoseLimb  (an inertia map:
+// kInertiaSecondsPerPoseLimb). Measured 2026-12-21 on this project's 2-core machine (busy with
+// other builds) as the user time of `OMP_NUM_THREADS=1 pkm vsi-map --no-figures` over the
+// machines' ranges, 200 x 200 poses: Stewart 15.2 us a pose (6 limbs, 2.5 us a limb), Tricept
+// 11.8 (4, 2.9), 3PTT-2R 9.5 (3, 3.2); the Stewart with 19 and 88 passive UPS limbs more (25,
+// 100 limbs, 100 x 100 poses): 65 and 208 us, 2.1 us a limb: linear. 5 us a limb is used (1.6x
+// the dearest measured; cold starts and unreachable poses cost more, which no estimate from
+// the grid alone can know). `pkm inertia-map` (the mass matrix per pose as well): Stewart 45 us
+// (7.5 a limb), Tricept 32 (8.0), the 100-limb Stewart 844 (8.4): 12 us a limb. (Before the
+// block-sparse closure: 30 us a limb and a term 1.2e-9 s n^3 in the n closure unknowns, 17 s
+// for one pose of a 400-limb machine.) The dedicated 2-UPR-PRU kernel: 0.59 us (docs/speed.md,
+// per-pose VSI, 1 thread; the mirrored path over a symmetric gamma grid is faster still).
+inline constexpr double kGenericSecondsPerPoseLimb = 5e-6;
+inline constexpr double kInertiaSecondsPerPoseLimb = 12e-6;
 inline constexpr double kAcceleratedSecondsPerPose = 0.6e-6;
 // Memory, bytes per pose of one map while it is written: the map (value 8 B + status 4 B,
 // an enum of int), the CSV text (~45 B a line, held twice while the rows are joined); with
@@ -52,8 +56,9 @@ struct MapEstimate {
   bool volume_csv = false;             // a volume's single CSV: its text held at once
 };
 
-/// The estimate for `req` (its machine, grid, layers and figures) on the cores OpenMP will use.
-MapEstimate estimate_vsi_maps(const VsiMapRequest& req);
+/// The estimate for `req` (its machine, grid, layers and figures) on the cores OpenMP will use;
+/// `seconds_per_pose_limb`: the generic path's cost per limb and pose on one core.
+MapEstimate estimate_vsi_maps(const VsiMapRequest& req, double seconds_per_pose_limb = kGenericSecondsPerPoseLimb);
 
 /// Throws InvalidInput with the estimate when it exceeds kMaxBytes, or kMaxSeconds unless
 /// `force`. `what` names the command in the message.

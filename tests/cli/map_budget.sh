@@ -26,6 +26,36 @@ expect_exit 2 'would take about 1.07 h on 1 core (dedicated kernel at 0.6 us per
 expect_absent "$TMP/t1"
 grep -q -- '--force' "$TMP/stderr" && passes=$((passes + 1)) || fail "the time refusal does not name --force"
 
+# the generic path's estimate is linear in the limbs (issue 17): the Stewart with 94 passive UPS
+# limbs more (100 limbs) at 5 us per limb and pose; a 40 x 40 map runs (measured 208 us per
+# pose, 0.3 s), 3000 x 3000 poses (9e6 x 500 us = 1.25 h on one core) are refused
+python3 - "$SRC/machines/stewart.yaml" "$TMP/stewart100.yaml" <<'PY'
+import re, sys
+src = open(sys.argv[1], encoding="utf-8").read().split("\n")
+start = next(i for i, l in enumerate(src) if l.startswith("limbs:")) + 1
+end = next(i for i, l in enumerate(src) if l.startswith("platform:"))
+legs = src[start:end]
+blocks = ["\n".join(legs[i * 11:(i + 1) * 11]) for i in range(6)]
+extra = []
+for k in range(94):
+    b = re.sub(r"(name: )(leg|U|P|S)(\d)\b", lambda m: f"{m.group(1)}{m.group(2)}{m.group(3)}_p{k}", blocks[k % 6])
+    b = re.sub(r"from: U(\d), to: S(\d)", lambda m: f"from: U{m.group(1)}_p{k}, to: S{m.group(2)}_p{k}", b)
+    b = b.replace("limits: [450, 1100], ", "")
+    b = re.sub(r"actuated: true, offset: len\d, drive: \{inertia: drive_m\},", "", b)
+    extra.append(b)
+open(sys.argv[2], "w", encoding="utf-8").write("\n".join(src[:end] + extra + src[end:]))
+PY
+expect_exit 0 "wrote" "$PKM" vsi-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:40 --grid y=-50:50:40 \
+  --pose z=700,a=0,b=0,c=0 --wrench $W --out "$TMP/g1" --no-figures
+expect_exit 2 "would take about 1.25 h on 1 core (generic path at 500 us per pose and core" \
+  "$PKM" vsi-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:3000 --grid y=-50:50:3000 \
+  --pose z=700,a=0,b=0,c=0 --wrench $W --out "$TMP/g2" --no-figures
+expect_absent "$TMP/g2"
+expect_exit 2 "would take about 1.2 h on 1 core (generic path at 1.2e+03 us per pose and core" \
+  "$PKM" inertia-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:1900 --grid y=-50:50:1900 \
+  --pose z=700,a=0,b=0,c=0 --out "$TMP/g3" --no-figures
+expect_absent "$TMP/g3"
+
 # --force lifts the time limit: the same run starts (then is interrupted: exit 130, nothing written)
 "$PKM" vsi-map --machine 2upr-pru --z "$Z" --beta -40:40:4000 --gamma -40:40:4000 --wrench $W --out "$TMP/t2" --no-figures --force \
   > /dev/null 2> "$TMP/force.err" &
