@@ -41,9 +41,14 @@ foreach(script ${PKM_CLI_TESTS})
 endforeach()
 
 # The installed tree used by an outside project: cmake --install, find_package(pkm), run.
-set(PKM_CONSUMER_ARGS)
+# The consumer is built as a user would build against this library: with the same compiler
+# and the same compiler-line flags (an outside -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined"
+# build instruments libpkm: a consumer compiled by another compiler, or without the flags, does
+# not link against it or frees Eigen's aligned allocations with the wrong function; the
+# installed target also exports the -fsanitize flags, see the top-level CMakeLists.txt).
+set(PKM_CONSUMER_ARGS "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}")
 if(PKM_SANITIZE)  # libpkm is instrumented: the consumer links the sanitizer runtimes
-  set(PKM_CONSUMER_ARGS "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  list(APPEND PKM_CONSUMER_ARGS "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
 endif()
 add_test(NAME install.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${PKM_CONSUMER_ARGS})
