@@ -19,8 +19,9 @@ inline constexpr double roundoff = 100 * eps;
 /// 2-UPR-PRU stiffness (tests/upr_pru).
 namespace upr_pru {
 /// sum_i W_i C_i^-1 W_i^T against its transpose and against assemble_stiffness (relative to
-/// the largest entry): round-off of one 6x6 product per limb. Measured: 3.4e-16 (worst entry, 24 poses).
-inline constexpr double k_symmetry = 1e-14;
+/// the largest entry): round-off of one 6x6 product per limb, 50 eps (1.1e-14). Measured:
+/// 3.4e-16 (worst entry, 24 poses).
+inline constexpr double k_symmetry = 50 * eps;
 }  // namespace upr_pru
 
 /// CalculiX finite-element check (tests/fe).
@@ -62,7 +63,10 @@ struct PttTol {
   static constexpr double second_formulation = 1e-6;  ///< Lagrange (FD of M and U) vs Kane, relative
   static constexpr double roundoff = 1e-9;            ///< same quantity through different arithmetic
   /// joint_space's M against the polarised kinetic energy (relative to the largest entry), and
-  /// the normalised couplings of both: round-off. Measured: 2.9e-13 (worst entry of M), 2.8e-16 (couplings).
-  static constexpr double inertia_from_energy = 1e-12;
+  /// the normalised couplings of both: round-off, amplified by the polarisation's differences
+  /// of kinetic energies (M_ij = T(e_i + e_j) - T(e_i) - T(e_j), against the largest entry):
+  /// 4500 eps (1e-12, the value before it was written as a multiple of eps). Measured: 2.9e-13
+  /// (worst entry of M), 2.8e-16 (couplings).
+  static constexpr double inertia_from_energy = 4500 * tol::eps;
 };
 }  // namespace pkm::test::ptt
