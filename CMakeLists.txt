@@ -150,6 +150,41 @@ if(PKM_WITH_MUJOCO)
   endif()
 endif()
 
+# ---- the Python module: build/python/pkm (sources in python/), the same library ----
+# Debian's interpreter first (python3-dev, python3-numpy are its packages), not a pyenv or conda
+# python3 that may come first on PATH; -DPython_EXECUTABLE=... chooses another.
+if(NOT PKM_SANITIZE AND NOT PKM_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+endif()
+set(pkm_python_default OFF)
+if(Python_FOUND AND pybind11_FOUND)
+  set(pkm_python_default ON)
+endif()
+option(PKM_PYTHON "Build the Python module build/python/pkm (needs pybind11-dev, python3-dev; off in sanitizer and fuzz builds)"
+       ${pkm_python_default})
+if(PKM_PYTHON)
+  if(NOT Python_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "PKM_PYTHON: pybind11 (pybind11-dev) or the Python headers (python3-dev) not found; run "
+                        "scripts/setup.sh, or configure with -DPKM_PYTHON=OFF")
+  endif()
+  # the module is a shared object: the library it links must be position-independent code;
+  # -fno-semantic-interposition keeps the inlining of a non-PIC build (nothing interposes pkm)
+  set_target_properties(pkm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(pkm PRIVATE -fno-semantic-interposition)
+  message(STATUS "pkm: the Python module is built into ${CMAKE_BINARY_DIR}/python/pkm for ${Python_EXECUTABLE} "
+                 "(PYTHONPATH=${CMAKE_BINARY_DIR}/python)")
+  add_subdirectory(python)
+else()
+  message(STATUS "pkm: the Python module is not built: pybind11 (pybind11-dev) or python3-dev not found, or "
+                 "PKM_PYTHON=OFF (scripts/setup.sh installs them)")
+endif()
+
 if(PKM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

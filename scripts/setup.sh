@@ -15,7 +15,10 @@ packages=(
   libplplot-dev plplot-driver-cairo   # figures (pngcairo / svgcairo)
   calculix-ccx gmsh    # finite-element solver and mesher (pkm fe-check)
   libmujoco-dev        # independent multibody check of the 3PTT-2R dynamics (tests)
-  python3-numpy        # the NumPy baseline of the speed comparison (bench/); reads .npy maps back (tests)
+  python3-numpy        # the NumPy baseline of the speed comparison (bench/); reads .npy maps back (tests); the arrays of the Python module
+  pybind11-dev python3-dev   # the Python module build/python/pkm (python/: import pkm)
+  python3-pytest       # the Python module's tests (python/tests, CTest python.pytest)
+  python3-matplotlib   # the figures of the Python examples (examples/*.py)
   libhdf5-dev          # HDF5 output of maps and tables (--format hdf5)
   hdf5-tools python3-h5py   # independent readers of the HDF5 output (tests: h5dump, h5py)
 )

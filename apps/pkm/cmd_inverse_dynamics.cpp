@@ -217,37 +217,9 @@ void run(const Options& o) {
         Vec6 W = Vec6::Zero();
         for (int c = 0; c < 6; ++c)
           if (lay.wrench[static_cast<std::size_t>(c)] >= 0) W(c) = row[lay.wrench[static_cast<std::size_t>(c)]];
-        PoseStatus st = mech::close_loops(m, x, pd);
-        if (st != PoseStatus::ok && st != PoseStatus::ill_conditioned) {  // from home, in case the warm start was far
-          mech::reset_to_home(m, pd);
-          st = mech::close_loops(m, x, pd);
-        }
-        if (st == PoseStatus::ill_conditioned) st = PoseStatus::ok;
-        if (st == PoseStatus::ok) {
-          pd.status = PoseStatus::ok;
-          st = dyn::task_terms(m, model, pd, xd.data(), xdd.data(), W, ws);
-          if (st != PoseStatus::ok)
-            res[si].message = "the actuators do not fix the task rates here (an actuation singularity)";
-        } else {
-          res[si].message = pd.message;
-        }
-        res[si].status = st;
-        if (st != PoseStatus::ok) {
-          mech::reset_to_home(m, pd);
-          continue;
-        }
-        dyn::efforts(model, ws, e);
-        dyn::actuator_values(model, pd, q);
         double* o6 = &out_values[si * static_cast<std::size_t>(6 * k)];
-        for (int a = 0; a < k; ++a) {
-          // + 0.0: a negative zero (a part that vanishes) is printed as 0
-          o6[a] = q(a) + 0.0;
-          o6[k + a] = e.total(a) + 0.0;
-          o6[2 * k + a] = e.gravity(a) + 0.0;
-          o6[3 * k + a] = e.inertial(a) + 0.0;
-          o6[4 * k + a] = e.velocity(a) + 0.0;
-          o6[5 * k + a] = e.tool(a) + 0.0;
-        }
+        res[si].status = dyn::state_efforts(m, model, pd, ws, x, xd.data(), xdd.data(), W, e, q, o6, res[si].message);
+        if (res[si].status != PoseStatus::ok) continue;
         if (!std::all_of(o6, o6 + 6 * k, [](double v) { return std::isfinite(v); })) {
           res[si].status = PoseStatus::ok;  // reported as invalid input below
           res[si].message = "overflow";

@@ -386,6 +386,41 @@ void actuator_values(const MachineModel& model, const PoseData& d, Eigen::Vector
   }
 }
 
+PoseStatus state_efforts(const mechanism::Machine& m, const MachineModel& model, PoseData& d, Workspace& ws,
+                         const std::vector<double>& x, const double* x_dot, const double* x_ddot, const Vec6& W_tool,
+                         Efforts& e, Eigen::VectorXd& q, double* out, std::string& message) {
+  PoseStatus st = mechanism::close_loops(m, x, d);
+  if (st != PoseStatus::ok && st != PoseStatus::ill_conditioned) {  // from home, in case the warm start was far
+    mechanism::reset_to_home(m, d);
+    st = mechanism::close_loops(m, x, d);
+  }
+  if (st == PoseStatus::ill_conditioned) st = PoseStatus::ok;
+  if (st == PoseStatus::ok) {
+    d.status = PoseStatus::ok;
+    st = task_terms(m, model, d, x_dot, x_ddot, W_tool, ws);
+    if (st != PoseStatus::ok) message = "the actuators do not fix the task rates here (an actuation singularity)";
+  } else {
+    message = d.message;
+  }
+  if (st != PoseStatus::ok) {
+    mechanism::reset_to_home(m, d);
+    return st;
+  }
+  efforts(model, ws, e);
+  actuator_values(model, d, q);
+  const int k = model.k;
+  for (int a = 0; a < k; ++a) {
+    // + 0.0: a negative zero (a part that vanishes) is printed as 0
+    out[a] = q(a) + 0.0;
+    out[k + a] = e.total(a) + 0.0;
+    out[2 * k + a] = e.gravity(a) + 0.0;
+    out[3 * k + a] = e.inertial(a) + 0.0;
+    out[4 * k + a] = e.velocity(a) + 0.0;
+    out[5 * k + a] = e.tool(a) + 0.0;
+  }
+  return PoseStatus::ok;
+}
+
 double max_coupling(const Eigen::MatrixXd& M) {
   double c = 0;
   for (Eigen::Index i = 0; i < M.rows(); ++i)

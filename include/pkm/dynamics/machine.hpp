@@ -146,6 +146,20 @@ double potential_energy(const MachineModel& model, const mechanism::Rates& r);
 /// Actuator values (offset + joint value, mm or rad) at the configuration `d`, into `out` (k).
 void actuator_values(const MachineModel& model, const mechanism::PoseData& d, Eigen::VectorXd& out);
 
+/// The inverse dynamics of one state of a trajectory, the per-state work of
+/// `pkm inverse-dynamics` (and of pkm.Machine.inverse_dynamics in Python): closes the loops at
+/// x (warm-started from the configuration in `d`; from home when that fails), the task terms at
+/// x_dot, x_ddot and W_tool, the efforts and the actuator values. x, x_dot, x_ddot: k values
+/// each (internal units: mm or rad, per s, per s^2); W_tool as in task_terms(). Fills `out`
+/// (6 k values): the actuator values (offset applied, mm or rad), then the efforts total,
+/// gravity, inertial, velocity and tool (N or N*mm), each k long; a part that vanishes is +0.
+/// Returns ok (an ill-conditioned pose counts as ok), or why not with `message` set and `d`
+/// reset to home (the next state starts from there). Does not allocate once `ws` and `d` are
+/// sized, and does not throw on a bad state; the caller checks `out` is finite.
+PoseStatus state_efforts(const mechanism::Machine& m, const MachineModel& model, mechanism::PoseData& d,
+                         Workspace& ws, const std::vector<double>& x, const double* x_dot, const double* x_ddot,
+                         const Vec6& W_tool, Efforts& e, Eigen::VectorXd& q, double* out, std::string& message);
+
 /// The largest normalised coupling |M_ij| / sqrt(M_ii M_jj), i != j (0 for k = 1).
 double max_coupling(const Eigen::MatrixXd& M);
 
