@@ -4,6 +4,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 
@@ -151,6 +153,15 @@ std::string describe_task(const mechanism::Machine& m, const std::vector<double>
   for (std::size_t i = 0; i < m.task.size() && i < task.size(); ++i)
     s.push_back(fmt::format("{} = {:.6g} {}", m.task[i].name, task[i] / task_scale(m, i), task_unit(m, i)));
   return fmt::format("{}", fmt::join(s, ", "));
+}
+
+double round_significant(double v) {
+  if (!std::isfinite(v) || v == 0) return v;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", 15, v);
+  double r = v;
+  std::from_chars(buf, buf + std::strlen(buf), r);
+  return r;
 }
 
 py::array_t<double> to_array(const double* v, std::vector<py::ssize_t> shape) {

@@ -51,6 +51,12 @@ Vec6 to_wrench(py::handle w, const std::string& what);
 /// "x = 10 mm, a = 3 deg" (the CLI's describe_task).
 std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task);
 
+/// `v` to 15 significant digits, as io::round_significant (the CLI's axis files and ranges). A
+/// copy of its four lines: io/grid.cpp also holds the HDF5 output, and Debian's static libhdf5.a
+/// (linked into the library, README "Dependencies") is not position-independent code, so no
+/// object of the module may pull it into the shared module.
+double round_significant(double v);
+
 /// A C-contiguous float64 array of `v` (a copy: the caller owns it).
 py::array_t<double> to_array(const double* v, std::vector<py::ssize_t> shape);
 

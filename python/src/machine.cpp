@@ -7,6 +7,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -513,7 +514,8 @@ py::dict vsi_map(const MachinePtr& h, py::handle grid, py::handle pose, py::hand
   py::array_t<std::uint8_t> st({no, ni});
   for (std::size_t q = 0; q < map.status.size(); ++q) st.mutable_data()[q] = static_cast<std::uint8_t>(map.status[q]);
   auto file_units = [&](std::vector<double> v, int i) {
-    for (double& x : v) x /= task_scale(m, static_cast<std::size_t>(i));
+    // as the CLI's axis files (<axis>.npy): file units to 15 significant digits (no 29.999999999999996 deg)
+    for (double& x : v) x = round_significant(x / task_scale(m, static_cast<std::size_t>(i)));
     return to_array(v.data(), {static_cast<py::ssize_t>(v.size())});
   };
   py::dict out;
@@ -607,8 +609,11 @@ py::dict inverse_dynamics(const MachinePtr& h, py::handle states) {
     scale.push_back(task_scale(m, i));
   }
   static const char* wn[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  // (a default py::array_t is an empty array, not a null handle: the flags say which are given)
+  std::array<bool, 6> has_w{};
   for (int c = 0; c < 6; ++c)
-    if (has_column(states, wn[c])) w[static_cast<std::size_t>(c)] = state_column(states, wn[c], n, true);
+    if ((has_w[static_cast<std::size_t>(c)] = has_column(states, wn[c])))
+      w[static_cast<std::size_t>(c)] = state_column(states, wn[c], n, true);
   // every value finite, time increasing (the CLI's checks, rows numbered from 0)
   auto finite = [&](const py::array_t<double, py::array::c_style | py::array::forcecast>& a, const std::string& name) {
     for (std::size_t r = 0; r < n; ++r)
@@ -622,7 +627,7 @@ py::dict inverse_dynamics(const MachinePtr& h, py::handle states) {
     finite(xdd[i], m.task[i].name + "_acc");
   }
   for (int c = 0; c < 6; ++c)
-    if (w[static_cast<std::size_t>(c)]) finite(w[static_cast<std::size_t>(c)], wn[c]);
+    if (has_w[static_cast<std::size_t>(c)]) finite(w[static_cast<std::size_t>(c)], wn[c]);
   for (std::size_t r = 1; r < n; ++r)
     if (!(t.data()[r] > t.data()[r - 1]))
       throw InvalidInput(fmt::format("states t: row {}: time {} s does not increase (row {} has {} s)", r, t.data()[r],
@@ -669,7 +674,7 @@ py::dict inverse_dynamics(const MachinePtr& h, py::handle states) {
           }
           Vec6 W = Vec6::Zero();
           for (int c = 0; c < 6; ++c)
-            if (w[static_cast<std::size_t>(c)]) W(c) = w[static_cast<std::size_t>(c)].data()[r];
+            if (has_w[static_cast<std::size_t>(c)]) W(c) = w[static_cast<std::size_t>(c)].data()[r];
           status[r] = dynamics::state_efforts(m, model, pd, ws, xs, xds.data(), xdds.data(), W, e, q, &out[r * 6 * ku],
                                               message[r]);
         }
@@ -862,7 +867,8 @@ point o (the file's `point`, moment about o, base-frame axes), results as `pkm s
                                for (std::size_t i = 0; i < m.task.size(); ++i)
                                  if (m.task[i].has_range)
                                    r[py::str(m.task[i].name)] =
-                                       py::make_tuple(m.task[i].min / task_scale(m, i), m.task[i].max / task_scale(m, i));
+                                       py::make_tuple(round_significant(m.task[i].min / task_scale(m, i)),
+                                                     round_significant(m.task[i].max / task_scale(m, i)));
                                return r;
                              },
                              "name -> (from, to) in mm or deg, for the task coordinates the file gives a range")
