@@ -179,6 +179,9 @@ if(PKM_PYTHON)
   target_compile_options(pkm PRIVATE -fno-semantic-interposition)
   message(STATUS "pkm: the Python module is built into ${CMAKE_BINARY_DIR}/python/pkm for ${Python_EXECUTABLE} "
                  "(PYTHONPATH=${CMAKE_BINARY_DIR}/python)")
+  if(PKM_BUILD_TESTS)
+    enable_testing()  # before the subdirectory, or its python.pytest is not registered
+  endif()
   add_subdirectory(python)
 else()
   message(STATUS "pkm: the Python module is not built: pybind11 (pybind11-dev) or python3-dev not found, or "
