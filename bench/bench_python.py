@@ -40,14 +40,20 @@ def best(f, repeat):
 
 
 print(f"pkm {pkm.__version__}, {os.cpu_count()} CPUs, OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', '(all)')}")
-print("\n1. one stiffness call (best of 5 runs of N calls; per call)")
+print("\n1. one stiffness call at home (C++ and Python interleaved, R rounds of N calls; the best round, per call)")
 print(f"  {'machine':<12} {'C++ (us)':>10} {'Python (us)':>12} {'overhead (us)':>14} {'x':>6}")
-n_calls = 300 if QUICK else 2000
+n_calls, rounds = (100, 10) if QUICK else (200, 40)
 for name in ["3-prs", "stewart", "tricept", "2upr-pru"]:
     m = pkm.Machine(name)
     pose = dict(m.home)
-    cxx = min(_pkm._time_stiffness(m, pose, W, n_calls) for _ in range(5))
-    py = best(lambda: [m.stiffness(pose, wrench=W) for _ in range(n_calls)], 5) / n_calls
+    cxx, py = [], []
+    for _ in range(rounds):  # interleaved: a busy machine slows both alike
+        cxx.append(_pkm._time_stiffness(m, pose, W, n_calls))
+        t0 = time.perf_counter()
+        for _ in range(n_calls):
+            m.stiffness(pose, wrench=W)
+        py.append((time.perf_counter() - t0) / n_calls)
+    cxx, py = min(cxx), min(py)
     print(f"  {name:<12} {cxx * 1e6:10.2f} {py * 1e6:12.2f} {(py - cxx) * 1e6:14.2f} {py / cxx:6.3f}")
 
 print("\n2. stiffness_batch against its loop from C++ (best of 3)")

@@ -24,6 +24,15 @@ std::string task_names(const mechanism::Machine& m) {
 }
 
 bool is_mapping(py::handle v) { return PyDict_Check(v.ptr()) || py::hasattr(v, "keys"); }
+
+/// to_finite(v, what + " " + name), the message formatted only on error (a call stays cheap).
+double finite_named(py::handle v, const std::string& what, const std::string& name) {
+  if (PyFloat_CheckExact(v.ptr())) {
+    const double x = PyFloat_AS_DOUBLE(v.ptr());
+    if (std::isfinite(x)) return x;
+  }
+  return to_finite(v, what + " " + name);
+}
 }  // namespace
 
 const char* task_unit(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? "deg" : "mm"; }
@@ -68,8 +77,8 @@ std::vector<double> task_values(const mechanism::Machine& m, py::handle pose, co
       throw InvalidInput(fmt::format("{}: None; give the task coordinates of {} as a dict: {}", what, m.name, task_names(m)));
   } else if (is_mapping(pose)) {
     py::dict d;
-    try {
-      d = py::dict(py::reinterpret_borrow<py::object>(pose));
+    try {  // a dict as it is; another mapping copied into one
+      d = PyDict_Check(pose.ptr()) ? py::reinterpret_borrow<py::dict>(pose) : py::dict(py::reinterpret_borrow<py::object>(pose));
     } catch (const py::error_already_set&) {
       throw InvalidInput(fmt::format("{}: expected a dict of task coordinates, got {}", what, type_name(pose)));
     }
@@ -87,7 +96,7 @@ std::vector<double> task_values(const mechanism::Machine& m, py::handle pose, co
       if (std::find(free.begin(), free.end(), name) != free.end())
         throw InvalidInput(fmt::format("{}: '{}' is a grid coordinate here; leave it out of {}", what, name, what));
       const auto u = static_cast<std::size_t>(i);
-      task[u] = to_finite(item.second, fmt::format("{} {}", what, name)) * task_scale(m, u);
+      task[u] = finite_named(item.second, what, name) * task_scale(m, u);
       set[u] = true;
     }
   } else {
@@ -103,7 +112,7 @@ std::vector<double> task_values(const mechanism::Machine& m, py::handle pose, co
     if (s.size() != k)
       throw InvalidInput(fmt::format("{}: expected {} numbers in the order {}, got {}", what, k, task_names(m), s.size()));
     for (std::size_t i = 0; i < k; ++i) {
-      task[i] = to_finite(s[i], fmt::format("{} {}", what, m.task[i].name)) * task_scale(m, i);
+      task[i] = finite_named(s[i], what, m.task[i].name) * task_scale(m, i);
       set[i] = true;
     }
   }
@@ -135,7 +144,7 @@ Vec6 to_wrench(py::handle w, const std::string& what) {
   if (s.size() != 6) throw InvalidInput(fmt::format("{}: expected 6 numbers [Fx, Fy, Fz, Mx, My, Mz], got {}", what, s.size()));
   static const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   Vec6 v;
-  for (int i = 0; i < 6; ++i) v(i) = to_finite(s[static_cast<std::size_t>(i)], fmt::format("{} {}", what, names[i]));
+  for (int i = 0; i < 6; ++i) v(i) = finite_named(s[static_cast<std::size_t>(i)], what, names[i]);
   if (v.cwiseAbs().maxCoeff() == 0)
     throw InvalidInput(fmt::format("{}: the wrench is zero; give Fx,Fy,Fz (N),Mx,My,Mz (N*mm)", what));
   // the limits of the CLI's --wrench (apps/pkm/common.hpp: kMinWrench, kMaxWrench)
