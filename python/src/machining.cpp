@@ -8,7 +8,8 @@
 
 #include "bindings.hpp"
 #include "pkm/core/units.hpp"
-#include "pkm/machining/simulation.hpp"
+#include "pkm/machines/ptt3_2r/machining.hpp"
+#include "pkm/machining/cases.hpp"
 
 namespace pkm::python {
 
@@ -18,10 +19,10 @@ py::dict machining_states(py::handle name) {
   if (!PyUnicode_Check(name.ptr()))
     throw InvalidInput(fmt::format("case: expected one of {}", fmt::join(machining::case_names(), ", ")));
   const auto mc = machining::named_case(name.cast<std::string>());
-  std::vector<machining::Sample> s;
+  std::vector<machines::ptt3_2r::Sample> s;
   {
     py::gil_scoped_release release;
-    s = machining::simulate(machines::ptt3_2r::Model::defaults(), mc);
+    s = machines::ptt3_2r::simulate(machines::ptt3_2r::Model::defaults(), mc);
   }
   const auto n = static_cast<py::ssize_t>(s.size());
   py::dict out;
@@ -30,16 +31,16 @@ py::dict machining_states(py::handle name) {
     for (py::ssize_t i = 0; i < n; ++i) a.mutable_data()[i] = get(s[static_cast<std::size_t>(i)]);
     out[py::str(key)] = a;
   };
-  col("t", [](const machining::Sample& x) { return x.path.t; });
+  col("t", [](const machines::ptt3_2r::Sample& x) { return x.path.t; });
   const char* names[5] = {"x", "y", "z", "C", "A"};
   for (int c = 0; c < 5; ++c) {
     const double u = c < 3 ? 1.0 : units::deg;  // mm, or rad -> deg
-    col(names[c], [c, u](const machining::Sample& x) { return x.x(c) / u; });
-    col(std::string(names[c]) + "_vel", [c, u](const machining::Sample& x) { return x.x_dot(c) / u; });
-    col(std::string(names[c]) + "_acc", [c, u](const machining::Sample& x) { return x.x_ddot(c) / u; });
+    col(names[c], [c, u](const machines::ptt3_2r::Sample& x) { return x.x(c) / u; });
+    col(std::string(names[c]) + "_vel", [c, u](const machines::ptt3_2r::Sample& x) { return x.x_dot(c) / u; });
+    col(std::string(names[c]) + "_acc", [c, u](const machines::ptt3_2r::Sample& x) { return x.x_ddot(c) / u; });
   }
   const char* f[3] = {"Fx", "Fy", "Fz"};
-  for (int c = 0; c < 3; ++c) col(f[c], [c](const machining::Sample& x) { return x.force.total(c); });
+  for (int c = 0; c < 3; ++c) col(f[c], [c](const machines::ptt3_2r::Sample& x) { return x.force.total(c); });
   return out;
 }
 
