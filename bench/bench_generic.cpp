@@ -19,7 +19,10 @@
 #include "pkm/core/units.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/machines/upr_pru/vsi_kernel.hpp"
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/vsi.hpp"
 #include "pkm/workspace/vsi_map.hpp"
 
 using namespace pkm;

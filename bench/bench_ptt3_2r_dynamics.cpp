@@ -17,6 +17,9 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/ptt3_2r/dynamics.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace {
 

@@ -5,6 +5,9 @@
 
 #include "harness.hpp"
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/stiffness/assembly.hpp"
 

@@ -14,6 +14,8 @@
 #include "pkm/fe/check.hpp"
 #include "pkm/io/json.hpp"
 #include "pkm/io/output.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "machine_args.hpp"
 
 namespace pkm::cli {

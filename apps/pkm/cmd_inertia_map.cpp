@@ -18,6 +18,9 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/grid.hpp"
 #include "pkm/io/output.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "pkm/plot/heatmap.hpp"
 
 namespace pkm::cli {

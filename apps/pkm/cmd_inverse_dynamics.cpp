@@ -17,6 +17,9 @@
 #include "pkm/io/output.hpp"
 #include "pkm/io/text.hpp"
 #include "pkm/io/table.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "states_csv.hpp"
 #include "table_csv.hpp"
 

@@ -12,6 +12,8 @@
 #include "machine_args.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/io/json.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/indices.hpp"
 

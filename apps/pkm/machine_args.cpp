@@ -11,6 +11,9 @@
 
 #include "common.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace pkm::cli {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::cli {
@@ -44,7 +45,8 @@ std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& 
 /// limit, exit 3). `what` prefixes the message (e.g. "--pose").
 void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what);
 
-/// Closes the loops at `task`, throwing PoseError (exit 3) with the pose in file units.
+/// Closes the loops at `task` (mechanism::solve_pose(), mechanism/closure.hpp), throwing
+/// PoseError (exit 3) with the pose in file units.
 mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::vector<double>& task);
 
 /// "beta = 30 deg, gamma = 0 deg, z = 400 mm" for the task values.

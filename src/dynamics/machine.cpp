@@ -5,6 +5,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/pose.hpp"
+
 namespace pkm::dynamics {
 
 using mechanism::Machine;

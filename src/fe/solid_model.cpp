@@ -1,15 +1,9 @@
 #include "pkm/fe/solid_model.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -17,6 +11,7 @@
 
 #include "motion.hpp"
 #include "pkm/core/error.hpp"
+#include "pkm/fe/process.hpp"
 #include "pkm/io/output.hpp"
 
 namespace fs = std::filesystem;
@@ -27,61 +22,21 @@ double element_size_fraction(Mesh m) { return m == Mesh::coarse ? 0.5 : m == Mes
 
 namespace {
 
-fs::path find_gmsh(const std::string& given) {
-  std::string exe = given, origin = "--gmsh";
-  if (exe.empty()) {
-    if (const char* env = std::getenv("PKM_GMSH"); env && *env) {
-      exe = env;
-      origin = "$PKM_GMSH";
-    } else {
-      exe = "gmsh";
-      origin = "the default";
-    }
-  }
-  auto ok = [](const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-  };
-  if (exe.find('/') != std::string::npos) {
-    if (ok(exe)) return exe;
-  } else {
-    const char* path = std::getenv("PATH");
-    std::stringstream ss(path ? path : "");
-    std::string dir;
-    while (std::getline(ss, dir, ':'))
-      if (!dir.empty() && ok(fs::path(dir) / exe)) return fs::path(dir) / exe;
-  }
-  throw ToolError(2, fmt::format("gmsh executable '{}' (from {}) was not found; install gmsh (scripts/setup.sh) or "
-                                 "give its path with --gmsh or PKM_GMSH",
-                                 exe, origin));
+const Program& gmsh_program() {
+  static const Program p{"gmsh", "gmsh", "--gmsh", "PKM_GMSH", "gmsh"};
+  return p;
 }
 
 // Runs gmsh on a .geo file in `dir`, returns wall seconds. ToolError(3) on failure.
 double run_gmsh(const fs::path& exe, const fs::path& dir, const std::string& geo, const std::string& out) {
-  // absolute: the child changes into `dir` before it opens the log (as for ccx's log)
-  const fs::path log = fs::absolute(dir / (out + ".log"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw ToolError(3, fmt::format("cannot start gmsh: {}", std::strerror(errno)));
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-      ::close(fd);
-    }
-    ::execl(exe.c_str(), exe.c_str(), geo.c_str(), "-3", "-format", "inp", "-o", out.c_str(), "-nt", "1",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
+  const ProcessRun p =
+      run_program(exe, {geo, "-3", "-format", "inp", "-o", out, "-nt", "1"}, dir, dir / (out + ".log"));
+  if (!p.ok() || !fs::exists(dir / out)) {
+    const std::string why = p.ok() ? "no mesh written" : p.failure("gmsh", exe);
+    throw ToolError(3, fmt::format("gmsh failed to mesh {}: {} (see {})", (dir / geo).string(), why,
+                                   p.log_path.string()));
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(dir / out))
-    throw ToolError(3, fmt::format("gmsh failed to mesh {} (see {})", (dir / geo).string(), log.string()));
-  return s;
+  return p.seconds;
 }
 
 struct RodMesh {
@@ -222,7 +177,7 @@ SolidDeck solid_deck(const std::vector<stiffness::Limb>& limbs, const Vec3& o, c
       limb.segments[s].material.validate(fmt::format("limb {} segment {}", limb.name, s + 1));
     }
   }
-  const fs::path gmsh = find_gmsh(opt.gmsh);
+  const fs::path gmsh = find_program(gmsh_program(), opt.gmsh);
   SolidDeck out;
   Deck& d = out.deck;
   d.title = fmt::format("pkm fe-check: solid model (gmsh C3D10 rods, {} mesh, {} end faces), rigid platform, kinematic joints",

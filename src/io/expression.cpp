@@ -1,3 +1,4 @@
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include "pkm/io/expression.hpp"
 #include "pkm/io/text.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
 // Private parts of the format-1 loader, one per block of the file. Each reads its block into
 // the machine and records every problem in the reader; none throws.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <map>
 #include <string>
 

@@ -3,6 +3,7 @@
 // expressions over the file's parameters), vectors, names and flags from a YAML tree, and
 // collects every problem as "file:line:column: message" instead of stopping at the first.
 // Readers return std::nullopt after recording a problem, so later checks do not cascade.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <yaml-cpp/yaml.h>
 
 #include <optional>

@@ -1,8 +1,11 @@
+// io layer: outputs (result writers, above what they report; README layer table)
 #include "pkm/io/json.hpp"
 
 #include <fmt/format.h>
 
 #include "pkm/core/units.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "pkm/stiffness/indices.hpp"
 
 namespace pkm::io {

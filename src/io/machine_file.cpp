@@ -1,3 +1,4 @@
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include "pkm/io/machine_file.hpp"
 
 #include "yaml_reader.hpp"

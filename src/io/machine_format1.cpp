@@ -1,4 +1,5 @@
 // Format 1: the top level, parameters, pose, home and task coordinates.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include "pkm/io/machine_format1.hpp"
 
 #include <fmt/format.h>

@@ -1,4 +1,5 @@
 // Format 1: one joint (limb or head) and one rigid body.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fmt/format.h>

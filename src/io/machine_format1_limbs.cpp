@@ -1,4 +1,5 @@
 // Format 1: limbs (joints and elastic segments) and the head.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>

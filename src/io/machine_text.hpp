@@ -3,6 +3,7 @@
 // text within the documented size limit, checks that it is UTF-8, and parses it as exactly one
 // YAML document. Every failure is InvalidInput naming the file (and line:column where there
 // is one); nothing here throws a std::filesystem or YAML exception.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>

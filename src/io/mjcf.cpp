@@ -1,3 +1,4 @@
+// io layer: outputs (result writers, above what they report; README layer table)
 #include "pkm/io/mjcf.hpp"
 
 #include <fmt/format.h>
@@ -9,6 +10,8 @@
 
 #include "pkm/core/error.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::io {

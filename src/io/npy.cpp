@@ -1,3 +1,4 @@
+// io layer: outputs (result writers, above what they report; README layer table)
 #include "pkm/io/npy.hpp"
 
 #include <fmt/format.h>

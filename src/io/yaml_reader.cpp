@@ -1,3 +1,4 @@
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include "yaml_reader.hpp"
 
 #include "machine_text.hpp"

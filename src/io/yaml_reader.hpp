@@ -2,6 +2,7 @@
 // Private helper for machine-file loaders: reads typed, unit-checked values from a YAML tree
 // and collects every problem with its place in the file (line:column), instead of stopping at
 // the first one.
+// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>

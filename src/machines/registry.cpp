@@ -13,6 +13,9 @@
 #include "pkm/machines/ptt3_2r/file.hpp"
 #include "pkm/machines/upr_pru/accelerator.hpp"
 #include "pkm/machines/upr_pru/file.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/spatial/screw.hpp"
 

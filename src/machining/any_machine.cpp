@@ -6,6 +6,9 @@
 
 #include "pkm/core/error.hpp"
 #include "pkm/machining/power_balance.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace pkm::machining {
 

@@ -1,5 +1,7 @@
 // Product of exponentials along a limb or the head: joint motions, frames, twists; the sizing
 // of PoseData and the quantities read off a configuration (o, actuator values).
+#include "pkm/mechanism/chain.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <fmt/format.h>
@@ -88,6 +90,8 @@ double machine_length(const Machine& m) {
   return L;
 }
 
+double machine_size(const Machine& m) { return machine_length(m); }
+
 int twist_rank(const LimbTwists& S) {
   if (S.cols() == 0) return 0;
   const Eigen::JacobiSVD<LimbTwists> svd(S);
@@ -139,7 +143,7 @@ void limb_ranks(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>
 
 void reset_to_home(const Machine& m, PoseData& d) {
   require(!m.limbs.empty(), "machine " + m.name + ": no limbs");
-  auto w = std::make_shared<PoseData::Work>();
+  auto w = std::make_unique<PoseData::Work>();
   w->L = machine_length(m);
   std::array<bool, 6> task{};
   for (const auto& t : m.task)
@@ -231,7 +235,7 @@ void reset_to_home(const Machine& m, PoseData& d) {
   d.R = w->R_home;
   d.iterations = 0;
   d.head.assign(m.head.joints.size(), 0.0);
-  d.work = std::move(w);
+  d.work = PoseData::Buffers(std::move(w));
 }
 
 JointFrame joint_frame(const Machine& m, const PoseData& d, int limb, int joint) {

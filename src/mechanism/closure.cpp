@@ -4,6 +4,8 @@
 // Equations, per limb i (product of exponentials, Lynch & Park ch. 4):
 //   p_i - p = 0,  L log(R_i R^T) = 0,  with  (R_i, p_i) = G_i(theta) applied to the home pose,
 // L the machine length (so the residual is in mm). Allocation-free once PoseData is sized.
+#include "pkm/mechanism/closure.hpp"
+
 #include <Eigen/SVD>
 #include <cmath>
 #include <fmt/format.h>
@@ -577,8 +579,6 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   }
   return d.status;
 }
-
-double machine_size(const Machine& m) { return machine_length(m); }
 
 PoseData solve_pose(const Machine& m, const std::vector<double>& task, const ClosureOptions& opt) {
   PoseData d;

@@ -1,12 +1,13 @@
 // The limbs handed to the stiffness engine at the current configuration: wrench basis about O
 // (actuation wrench first, then the constraint wrenches), beam segments, the passive joints per
 // junction of the chain (each at its own point), springs.
+#include "pkm/mechanism/limbs.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
-#include "pkm/mechanism/pose.hpp"
 #include "wrench_system.hpp"
 
 namespace pkm::mechanism {

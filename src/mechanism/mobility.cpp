@@ -1,7 +1,8 @@
 // The mobility check of the format: 6 - rank of all limbs' constraint wrenches at home.
+#include "pkm/mechanism/mobility.hpp"
+
 #include <Eigen/SVD>
 
-#include "pkm/mechanism/pose.hpp"
 #include "wrench_system.hpp"
 
 namespace pkm::mechanism {

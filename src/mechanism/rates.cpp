@@ -65,7 +65,7 @@ bool sized_for(const Machine& m, const Rates& r) {
 }  // namespace
 
 void reset_rates(const Machine& m, const PoseData& d, Rates& r) {
-  require(d.work != nullptr && d.q.size() == m.limbs.size(), "reset_rates: the PoseData is not sized for this machine");
+  require(d.work && d.q.size() == m.limbs.size(), "reset_rates: the PoseData is not sized for this machine");
   auto w = std::make_shared<Rates::Work>();
   const PoseData::Work& pw = *d.work;
   w->L = pw.L;

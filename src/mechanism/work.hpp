@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "pkm/mechanism/chain.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/spatial/screw.hpp"
 
@@ -145,7 +146,8 @@ void limb_ranks(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>
 }  // namespace pkm::mechanism
 
 namespace pkm {
-/// The closure workspace (see pose.hpp): sized once by reset_to_home().
+/// The closure workspace (see pose.hpp): sized once by reset_to_home(). Every member is a value
+/// (no pointer into another member), so the implicit copy is a deep copy (PoseData::Buffers).
 struct mechanism::PoseData::Work {
   double L = 1;                      ///< machine length, mm
   int n_free = 0;                    ///< free (non-task) pose coordinates

@@ -8,6 +8,10 @@
 #include <cmath>
 #include <optional>
 
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
+
 namespace pkm::plot {
 
 namespace {

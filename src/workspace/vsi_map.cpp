@@ -4,7 +4,10 @@
 
 #include <cmath>
 
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/vsi.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/fixed.hpp"
 

@@ -19,6 +19,9 @@
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
 #include "pkm/machining/simulation.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "ptt3_2r/trajectory.hpp"
 
 using namespace pkm;

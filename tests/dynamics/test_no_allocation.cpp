@@ -5,6 +5,9 @@
 
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {

@@ -8,6 +8,9 @@
 
 #include "pkm/fe/check.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "support/work_dir.hpp"
 

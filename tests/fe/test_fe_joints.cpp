@@ -16,8 +16,11 @@
 #include "pkm/core/units.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/model.hpp"
-#include "pkm/mechanism/pose.hpp"
 #include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;

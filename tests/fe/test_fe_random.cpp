@@ -11,7 +11,10 @@
 #include "mechanism/random_machines.hpp"
 #include "pkm/core/error.hpp"
 #include "pkm/fe/check.hpp"
-#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;

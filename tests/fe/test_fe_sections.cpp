@@ -9,7 +9,9 @@
 
 #include "mechanism/machines.hpp"
 #include "pkm/fe/check.hpp"
-#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "support/work_dir.hpp"
 
 namespace fs = std::filesystem;

@@ -34,8 +34,11 @@
 #include <vector>
 
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/mechanism/pose.hpp"
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/vsi.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/workspace/vsi_map.hpp"
 #include "support/allocation_counter.hpp"

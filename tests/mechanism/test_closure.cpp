@@ -11,8 +11,11 @@
 #include "machines.hpp"
 #include "pkm/io/machine_format1.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/mechanism/pose.hpp"
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/vsi.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/limb.hpp"
 #include "support/allocation_counter.hpp"
@@ -232,6 +235,63 @@ TEST(Closure, NoAllocationWithJointLimits) {
   g_armed = false;
   EXPECT_EQ(bad, 0);
   EXPECT_EQ(g_allocs.load(), 0);
+}
+
+// PoseData is a plain value: a copy owns its buffers (the solver's warm-start memory with
+// them), so solving one leaves the other as it was, and each evaluates as a PoseData that took
+// the same path without a copy. Copy-assigning between two sized PoseData allocates nothing.
+TEST(Closure, CopiedPoseDataIsIndependent) {
+  auto m = io::load_format1(std::string(PKM_SOURCE_DIR) + "/machines/stewart.yaml");
+  const std::vector<double> t1{2, -1.5, 703, 0.002, -0.001, 0.003}, t2{4, -3, 706, 0.004, -0.002, 0.006},
+      t3{-6, 5, 695, -0.003, 0.004, -0.002};
+  const Vec6 W(1, 2, 3, 400, 500, 600);
+  auto kappa_of = [&](mech::PoseData& d) {
+    double k = 0;
+    EXPECT_EQ(mech::vsi(m, d, W, k), PoseStatus::ok) << d.message;
+    return k;
+  };
+  // the fresh ones: home -> t1, and home -> t1 -> t2 (a warm start along a line)
+  mech::PoseData f1, f12;
+  mech::reset_to_home(m, f1);
+  mech::reset_to_home(m, f12);
+  ASSERT_EQ(mech::close_loops(m, t1, f1), PoseStatus::ok) << f1.message;
+  ASSERT_EQ(mech::close_loops(m, t1, f12), PoseStatus::ok) << f12.message;
+  ASSERT_EQ(mech::close_loops(m, t2, f12), PoseStatus::ok) << f12.message;
+  const double k1 = kappa_of(f1), k12 = kappa_of(f12);
+
+  mech::PoseData d;
+  mech::reset_to_home(m, d);
+  ASSERT_EQ(mech::close_loops(m, t1, d), PoseStatus::ok) << d.message;
+  mech::PoseData c = d;  // copy construction
+  ASSERT_TRUE(c.work && d.work);
+  EXPECT_NE(&*c.work, &*d.work);  // its own buffers, not shared ones
+  ASSERT_EQ(mech::close_loops(m, t2, c), PoseStatus::ok) << c.message;
+  // d is where it was: the same configuration and kappa, to the last bit, as f1
+  EXPECT_EQ(d.pose, f1.pose);
+  EXPECT_EQ(d.q, f1.q);
+  EXPECT_EQ(kappa_of(d), k1);
+  // c continued from t1 as f12 did (the copied warm-start memory included)
+  EXPECT_EQ(c.pose, f12.pose);
+  EXPECT_EQ(c.q, f12.q);
+  EXPECT_EQ(c.iterations, f12.iterations);
+  EXPECT_EQ(kappa_of(c), k12);
+
+  // copy assignment into a PoseData sized for the same machine: no allocation, and the same
+  mech::PoseData e;
+  mech::reset_to_home(m, e);
+  g_allocs = 0;
+  g_armed = true;
+  e = d;
+  g_armed = false;
+  EXPECT_EQ(g_allocs.load(), 0);
+  // changing the source afterwards leaves the copy alone
+  ASSERT_EQ(mech::close_loops(m, t3, d), PoseStatus::ok) << d.message;
+  EXPECT_EQ(e.pose, f1.pose);
+  EXPECT_EQ(e.q, f1.q);
+  EXPECT_EQ(kappa_of(e), k1);
+  ASSERT_EQ(mech::close_loops(m, t2, e), PoseStatus::ok) << e.message;
+  EXPECT_EQ(e.q, f12.q);
+  EXPECT_EQ(kappa_of(e), k12);
 }
 
 TEST(Closure, VsiEqualsEvaluateWithoutAllocation) {

@@ -14,8 +14,10 @@
 
 #include "pkm/core/units.hpp"
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/mechanism/pose.hpp"
-#include "pkm/mechanism/sweep.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/workspace/vsi_map.hpp"
 

@@ -12,7 +12,9 @@
 
 #include "machines.hpp"
 #include "pkm/core/units.hpp"
-#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "support/near.hpp"
 

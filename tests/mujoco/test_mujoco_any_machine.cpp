@@ -22,6 +22,9 @@
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/mjcf.hpp"
 #include "pkm/machines/registry.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "load_mjcf.hpp"
 #include "support/tolerances.hpp"
 

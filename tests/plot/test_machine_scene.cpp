@@ -13,6 +13,9 @@
 #include <string>
 
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "pkm/plot/machine_scene.hpp"
 
 using pkm::Vec3;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "pkm/core/error.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "pkm/mechanism/rates.hpp"
 
 namespace pkm::dynamics {

@@ -4,6 +4,7 @@
 /// the functions sqrt abs sin cos tan asin acos atan atan2(y, x) hypot(a, b) min(a, b)
 /// max(a, b), over named parameters. Trigonometry in radians. A recursive-descent parser with a
 /// nesting limit: hostile input ends in an error, never a crash.
+/// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <map>
 #include <string>
 

@@ -2,6 +2,7 @@
 /// \file Gridded results (maps and volumes over 1 to 3 task coordinates) and the three forms
 /// they are written in: CSV rows (shortest round-trip digits), NumPy `.npy` arrays and one
 /// HDF5 file. Every form holds the same doubles: a CSV value read back equals the binary one.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>

@@ -2,6 +2,7 @@
 /// \file A small writer over the HDF5 C API (Debian's libhdf5-dev): datasets of doubles and bytes
 /// with string attributes. HDF5's own error printing is off; every failure throws InvalidInput ("cannot write ...") with
 /// the file and object named. Not thread-safe (Debian's serial HDF5): call from one thread.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>

@@ -1,11 +1,13 @@
 #pragma once
 /// \file JSON forms of pkm results (nlohmann::json). Keys carry their units in the docs of
 /// each function; matrices are row-major arrays of rows.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include <vector>
 
+#include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/stiffness/assembly.hpp"
 

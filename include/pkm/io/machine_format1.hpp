@@ -4,6 +4,7 @@
 /// internal units (mm, rad, t, t*mm^2, mm/s^2, MPa) from a file in engineering units (mm, deg,
 /// kg, kg*m^2, m/s^2, MPa). It checks the file itself (keys, types, values, references); the
 /// mobility check (mechanism::mobility) is the caller's.
+/// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <cstddef>
 #include <string>
 

@@ -19,6 +19,7 @@
 /// A body without mass, or a point mass, gets the small isotropic `point_inertia` (and a massless
 /// link `point_mass`) that MuJoCo needs to compile; no contacts, damping or friction; visual
 /// geoms only (spheres at the joints, capsules along the links), never colliding.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <string>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file NumPy's `.npy` format (format 1.0), written
 /// without a library, little-endian: numpy.load reads it (https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html).
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,6 @@
 #pragma once
 /// \file Writing results without ever leaving a half-written file behind.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <cstdio>
 #include <filesystem>
 #include <string>

@@ -3,6 +3,7 @@
 /// bounded memory, as CSV (shortest round-trip digits), a NumPy structured `.npy` (a record
 /// array: `np.load(f)["t"]`) or HDF5 (one 1-D dataset per column). The file is staged: it
 /// appears complete at commit() or not at all.
+/// io layer: outputs (result writers, above what they report; README layer table)
 #include <cstddef>
 #include <filesystem>
 #include <memory>

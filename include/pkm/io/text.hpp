@@ -2,6 +2,7 @@
 /// \file Text checks for messages and outputs: UTF-8 validity, and a printable, bounded form
 /// of any user-given text (a name, a path, an expression) so that a message stays a few lines
 /// and JSON never receives invalid UTF-8.
+/// io layer: machine files (the loader: builds a mechanism::Machine; README layer table)
 #include <cstddef>
 #include <string>
 #include <string_view>

@@ -18,6 +18,7 @@
 #include "pkm/machining/cases.hpp"
 #include "pkm/machining/spiral_path.hpp"
 #include "pkm/machining/tool_state.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace pkm::machining {
 

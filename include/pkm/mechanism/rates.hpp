@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::mechanism {

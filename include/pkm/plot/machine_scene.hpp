@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/plot/scene.hpp"
 

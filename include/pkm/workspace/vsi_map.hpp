@@ -4,7 +4,7 @@
 /// kappa = 1 / (W^T C W) (seed 000, eq. 28) per pose, with a status per pose.
 #include <vector>
 
-#include "pkm/mechanism/pose.hpp"
+#include "pkm/mechanism/model.hpp"
 #include "pkm/spatial/types.hpp"
 #include "pkm/workspace/map.hpp"
 

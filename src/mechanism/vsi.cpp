@@ -3,12 +3,13 @@
 // After close_loops() the joint frames, twists and wrench bases of the converged configuration
 // are in PoseData::Work (one limb walk and one QR per limb for the closure's rank test and the
 // VSI); a configuration set otherwise is walked again here.
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/vsi.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 
 #include "pkm/beam/segment.hpp"
+#include "pkm/mechanism/chain.hpp"
 #include "pkm/stiffness/fixed.hpp"
 #include "wrench_system.hpp"
 

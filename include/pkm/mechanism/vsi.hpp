@@ -1,6 +1,9 @@
 #pragma once
-/// \file Allocation-free per-pose kernels over a generic machine for maps and design sweeps.
-/// Same mathematics as stiffness_limbs() + stiffness::evaluate(), with fixed-size workspaces.
+/// \file The allocation-free VSI of a closed pose of a generic machine, for maps and design
+/// sweeps (src/mechanism/vsi.cpp). Same mathematics as stiffness_limbs() +
+/// stiffness::evaluate(), with fixed-size workspaces.
+#include "pkm/core/error.hpp"
+#include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::mechanism {
@@ -11,7 +14,7 @@ namespace pkm::mechanism {
 /// its status if that was not ok.
 /// \return ok (kappa set); ill_conditioned (kappa set: the linear model's value, flagged) when
 /// the eigenvalue span or the deformation under W_o is beyond the thresholds of
-/// stiffness::conditioning_status() (machine size: machine_size()); singular when a limb's wrench system loses rank against home, a
+/// stiffness::conditioning_status() (machine size: machine_size(), chain.hpp); singular when a limb's wrench system loses rank against home, a
 /// limb compliance or K is not positive definite (the test of stiffness/fixed.hpp), or a limb
 /// cannot carry its wrenches. Does not allocate and does not throw on a bad pose.
 PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa);
