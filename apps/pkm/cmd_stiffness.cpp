@@ -13,6 +13,8 @@
 #include "upr_pru_aliases.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/io/json.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/indices.hpp"
 

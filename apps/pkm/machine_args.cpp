@@ -12,6 +12,9 @@
 #include "common.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/machines/dedicated.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 
 namespace pkm::cli {
 

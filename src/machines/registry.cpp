@@ -10,6 +10,12 @@
 #include "builtin_machines.hpp"
 #include "pkm/io/machine_format1.hpp"
 #include "pkm/machines/dedicated.hpp"
+#include "pkm/machines/ptt3_2r/file.hpp"
+#include "pkm/machines/upr_pru/accelerator.hpp"
+#include "pkm/machines/upr_pru/file.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::machines {

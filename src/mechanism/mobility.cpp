@@ -1,12 +1,13 @@
 // The mobility check of the format: 6 - rank of all limbs' constraint wrenches at home; and the
 // check that the task coordinates parametrise the motion the limbs allow there.
+#include "pkm/mechanism/mobility.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "pkm/mechanism/pose.hpp"
 #include "wrench_system.hpp"
 
 namespace pkm::mechanism {

@@ -20,6 +20,9 @@
 #include "pkm/machines/registry.hpp"
 #include "pkm/machining/any_machine.hpp"
 #include "pkm/machines/ptt3_2r/machining.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/pose.hpp"
 #include "machines/ptt3_2r/trajectory.hpp"
 
 using namespace pkm;
