@@ -19,11 +19,9 @@ while IFS= read -r cell; do
   order+=("$area")
 done < <(sed -n '/^| folder (`include\/pkm\/`, `src\/`) | holds |$/,/^$/p' README.md | tail -n +3 \
          | grep '^|' | cut -d'|' -f2)
-rank() {  # position of a layer in the table, or empty
-  local i
-  for i in "${!order[@]}"; do [ "${order[$i]}" = "$1" ] && { echo "$i"; return; }; done
-}
-if [ ${#order[@]} -lt 10 ] || [ -z "$(rank io:files)" ] || [ -z "$(rank io:outputs)" ]; then
+declare -A rank_of
+for i in "${!order[@]}"; do rank_of[${order[$i]}]=$i; done
+if [ ${#order[@]} -lt 10 ] || [ -z "${rank_of[io:files]:-}" ] || [ -z "${rank_of[io:outputs]:-}" ]; then
   echo "FAIL: cannot read the architecture table of README.md (got: ${order[*]})"
   fails=$((fails + 1))
   finish; exit
@@ -42,11 +40,14 @@ layer_of() {
   fi
 }
 
+files=$(find src include/pkm -type f \( -name '*.cpp' -o -name '*.hpp' \) | sort)
+declare -A layer
+for f in $files; do layer[$f]=$(layer_of "$f"); done
 bad=""
-for f in $(find src include/pkm -type f \( -name '*.cpp' -o -name '*.hpp' \) | sort); do
-  me=$(layer_of "$f")
+for f in $files; do
+  me=${layer[$f]}
   if [ "$me" = io:untagged ]; then bad+="$f: no 'io layer:' comment"$'\n'; continue; fi
-  mine=$(rank "$me")
+  mine=${rank_of[$me]:-}
   [ -n "$mine" ] || { bad+="$f: area $me is not in the README table"$'\n'; continue; }
   while IFS= read -r inc; do
     [ -n "$inc" ] || continue
@@ -55,8 +56,9 @@ for f in $(find src include/pkm -type f \( -name '*.cpp' -o -name '*.hpp' \) | s
       *) target="$(dirname "$f")/$inc" ;;                 # a private header of the folder
     esac
     [ -f "$target" ] || continue                          # generated or outside the tree
-    them=$(layer_of "$target")
-    theirs=$(rank "$them")
+    target=$(realpath -m --relative-to=. "$target")
+    them=${layer[$target]:-$(layer_of "$target")}
+    theirs=${rank_of[$them]:-}
     if [ -z "$theirs" ] || [ "$theirs" -gt "$mine" ]; then
       bad+="$f ($me) includes $inc ($them, listed below it)"$'\n'
     fi
