@@ -26,8 +26,6 @@ std::string task_names(const mechanism::Machine& m) {
 }
 }  // namespace
 
-const char* task_unit(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? "deg" : "mm"; }
-double task_scale(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? units::deg : 1.0; }
 
 void add_machine_flags(CLI::App* sub, MachineArgs& a, bool pose) {
   sub->add_option("--machine", a.machine,
@@ -128,35 +126,11 @@ std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& 
 }
 
 void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what) {
-  const auto& t = m.task.at(i);
-  if (!t.has_range || (value >= t.min && value <= t.max)) return;
-  const double sc = task_scale(m, i);
-  const std::string msg =
-      fmt::format("{}: {} = {:g} {} is outside the range of {} in the machine file, [{:g}, {:g}] {}", what, t.name,
-                  value / sc, task_unit(m, i), t.name, t.min / sc, t.max / sc, task_unit(m, i));
+  const std::string msg = io::range_violation(m, i, value, what);
+  if (msg.empty()) return;
   if (strict) throw PoseError(PoseStatus::limit, msg + " (--strict-ranges)");
   fmt::print(stderr, "pkm: warning: {} (the ranges are the default extent of maps and the range a pose is checked "
                      "against; --strict-ranges makes this an error)\n", msg);
-}
-
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task,
-                          const std::vector<std::size_t>& skip) {
-  std::vector<std::string> s;
-  for (std::size_t i = 0; i < m.task.size() && i < task.size(); ++i)
-    if (std::find(skip.begin(), skip.end(), i) == skip.end())
-      s.push_back(fmt::format("{} = {:.6g} {}", m.task[i].name, task[i] / task_scale(m, i), task_unit(m, i)));
-  return fmt::format("{}", fmt::join(s, ", "));
-}
-
-mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::vector<double>& task) {
-  mechanism::PoseData d;
-  mechanism::reset_to_home(m, d);
-  const PoseStatus s = mechanism::close_loops(m, task, d);
-  if (s != PoseStatus::ok)
-    throw PoseError(s, fmt::format("{}: {}{}", m.name, s == PoseStatus::unreachable ? "outside the workspace: " : "",
-                                   d.message.empty() ? fmt::format("{} at {}", to_string(s), describe_task(m, task))
-                                                     : d.message));
-  return d;
 }
 
 /// Grid points along a coordinate given without FROM:TO: over the file's range.

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "pkm/io/task_text.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
@@ -58,15 +59,12 @@ std::vector<double> task_values(const mechanism::Machine& m, const MachineArgs& 
 /// limit, exit 3). `what` prefixes the message (e.g. "--pose").
 void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what);
 
-/// Closes the loops at `task` (mechanism::solve_pose(), mechanism/closure.hpp), throwing
-/// PoseError (exit 3) with the pose in file units.
-mechanism::PoseData solve_pose_checked(const mechanism::Machine& m, const std::vector<double>& task);
-
-/// "beta = 30 deg, gamma = 0 deg, z = 400 mm" for the task values (internal units), in file units
-/// with 6 significant digits: the one place a pose is printed from task values. The coordinates
-/// in `skip` (task indices) are left out.
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task,
-                          const std::vector<std::size_t>& skip = {});
+/// The task coordinates in file units, the pose's message and the closure that names the pose:
+/// io/task_text.hpp (the library's, shared with the Python module).
+using io::describe_task;
+using io::solve_pose_checked;
+using io::task_scale;
+using io::task_unit;
 
 /// A map's grid along one task coordinate: "name=FROM:TO:N" (file units), "name=N" or "name" (the
 /// file's range, N or 41 points) -> (task index, values in internal units). The ends are checked
@@ -77,8 +75,5 @@ std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, cons
 /// or zero): a gravity written in mm/s^2 would make every weight 1000 times too large.
 void warn_gravity(const mechanism::Machine& m);
 
-/// "deg" or "mm" of task coordinate i; the factor from file units to internal units.
-const char* task_unit(const mechanism::Machine& m, std::size_t i);
-double task_scale(const mechanism::Machine& m, std::size_t i);
 
 }  // namespace pkm::cli

@@ -21,7 +21,5 @@ py::array_t<double> mat6_array(const Mat6& M);
 py::dict pose_dict(const mechanism::Machine& m, const mechanism::PoseData& d);
 /// The actuator values by joint name, mm or deg, offset applied (io::actuator_readings).
 py::dict actuator_dict(const mechanism::Machine& m, const mechanism::PoseData& d);
-/// Closes the loops from home at `task`, throwing PoseError with the CLI's message (exit 3).
-mechanism::PoseData solve_checked(const mechanism::Machine& m, const std::vector<double>& task);
 
 }  // namespace pkm::python

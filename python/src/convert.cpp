@@ -35,8 +35,6 @@ double finite_named(py::handle v, const std::string& what, const std::string& na
 }
 }  // namespace
 
-const char* task_unit(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? "deg" : "mm"; }
-double task_scale(const mechanism::Machine& m, std::size_t i) { return m.task.at(i).angular ? units::deg : 1.0; }
 
 double to_finite(py::handle v, const std::string& what) {
   if (v.is_none()) throw InvalidInput(fmt::format("{}: expected a number, got None", what));
@@ -57,12 +55,8 @@ void warn(const std::string& text) {
 }
 
 void check_range(const mechanism::Machine& m, std::size_t i, double value, bool strict, const std::string& what) {
-  const auto& t = m.task.at(i);
-  if (!t.has_range || (value >= t.min && value <= t.max)) return;
-  const double sc = task_scale(m, i);
-  const std::string msg =
-      fmt::format("{}: {} = {:g} {} is outside the range of {} in the machine file, [{:g}, {:g}] {}", what, t.name,
-                  value / sc, task_unit(m, i), t.name, t.min / sc, t.max / sc, task_unit(m, i));
+  const std::string msg = io::range_violation(m, i, value, what);
+  if (msg.empty()) return;
   if (strict) throw PoseError(PoseStatus::limit, msg + " (strict_ranges=True)");
   warn(msg);
 }
@@ -155,22 +149,6 @@ Vec6 to_wrench(py::handle w, const std::string& what) {
                                      "deformation or VSI from it would vanish or overflow); rescale the wrench",
                                      what, names[i], v(i), i < 3 ? "N" : "N*mm", lo, hi));
   return v;
-}
-
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task) {
-  std::vector<std::string> s;
-  for (std::size_t i = 0; i < m.task.size() && i < task.size(); ++i)
-    s.push_back(fmt::format("{} = {:.6g} {}", m.task[i].name, task[i] / task_scale(m, i), task_unit(m, i)));
-  return fmt::format("{}", fmt::join(s, ", "));
-}
-
-double round_significant(double v) {
-  if (!std::isfinite(v) || v == 0) return v;
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", 15, v);
-  double r = v;
-  std::from_chars(buf, buf + std::strlen(buf), r);
-  return r;
 }
 
 py::array_t<double> to_array(const double* v, std::vector<py::ssize_t> shape) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "pkm/io/grid.hpp"
+#include "pkm/io/task_text.hpp"
 #include "pkm/machines/registry.hpp"
 #include "pkm/spatial/types.hpp"
 
@@ -25,9 +27,12 @@ struct MachineHandle {
 };
 using MachinePtr = std::shared_ptr<const MachineHandle>;
 
-/// "deg" or "mm" of task coordinate i, and the factor from those units to internal ones.
-const char* task_unit(const mechanism::Machine& m, std::size_t i);
-double task_scale(const mechanism::Machine& m, std::size_t i);
+// the library's task coordinates in file units and its rounding of axis values, as the CLI's
+using io::describe_task;
+using io::round_significant;
+using io::task_scale;
+using io::task_unit;
+
 
 /// A finite number from a Python number (int, float, NumPy scalar); InvalidInput naming `what`
 /// for None, a string, a bool, NaN or inf.
@@ -48,14 +53,7 @@ void check_range(const mechanism::Machine& m, std::size_t i, double value, bool 
 /// magnitudes of the CLI's --wrench.
 Vec6 to_wrench(py::handle w, const std::string& what);
 
-/// "x = 10 mm, a = 3 deg" (the CLI's describe_task).
-std::string describe_task(const mechanism::Machine& m, const std::vector<double>& task);
 
-/// `v` to 15 significant digits, as io::round_significant (the CLI's axis files and ranges). A
-/// copy of its four lines: io/grid.cpp also holds the HDF5 output, and Debian's static libhdf5.a
-/// (linked into the library, README "Dependencies") is not position-independent code, so no
-/// object of the module may pull it into the shared module.
-double round_significant(double v);
 
 /// A C-contiguous float64 array of `v` (a copy: the caller owns it).
 py::array_t<double> to_array(const double* v, std::vector<py::ssize_t> shape);

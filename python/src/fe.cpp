@@ -8,6 +8,8 @@
 #include "bindings.hpp"
 #include "pkm/core/error.hpp"
 #include "pkm/fe/check.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/limbs.hpp"
 
 namespace pkm::python {
 
@@ -39,7 +41,7 @@ py::dict fe_check(const std::shared_ptr<MachineHandle>& h, py::handle pose, py::
   fo.ccx.threads = threads;
   const double tol = tolerance.is_none() ? fe::default_tolerance(fo.model) : to_finite(tolerance, "tolerance");
   require(tol > 0, fmt::format("tolerance: expected a relative error > 0, got {}", tol));
-  const auto d = solve_checked(m, task);
+  const auto d = io::solve_pose_checked(m, task);
   const auto limbs = mechanism::stiffness_limbs(m, d);
   const Vec3 o_B = mechanism::reference_point(m, d);
   fe::find_ccx(fo.ccx);  // InvalidInput (exit 2) before anything is written when ccx is missing

@@ -22,6 +22,10 @@
 #include "pkm/core/units.hpp"
 #include "pkm/dynamics/machine.hpp"
 #include "pkm/io/json.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "pkm/stiffness/indices.hpp"
@@ -173,7 +177,7 @@ StiffnessResult stiffness_at(const MachinePtr& h, py::handle pose, py::handle wr
   out.has_wrench = !wrench.is_none();
   // without a wrench: C and K only (a unit force along z computes them; its D and VSI are not shown)
   const Vec6 W = out.has_wrench ? to_wrench(wrench, "wrench") : Vec6::UnitZ();
-  out.d = solve_checked(m, task);
+  out.d = io::solve_pose_checked(m, task);
   const auto limbs = mechanism::stiffness_limbs(m, out.d);
   try {
     out.res = stiffness::evaluate(limbs, mechanism::reference_point(m, out.d), W);
@@ -196,7 +200,7 @@ StiffnessResult stiffness_at(const MachinePtr& h, py::handle pose, py::handle wr
 py::dict solve_at(const MachinePtr& h, py::handle pose, bool strict) {
   const auto& m = h->r.machine;
   const auto task = task_values(m, pose, "pose", {}, strict);
-  const auto d = solve_checked(m, task);
+  const auto d = io::solve_pose_checked(m, task);
   py::dict out;
   out["pose"] = pose_dict(m, d);
   out["actuators"] = actuator_dict(m, d);
@@ -409,7 +413,7 @@ double time_stiffness(const MachinePtr& h, py::handle pose, py::handle wrench, i
   double sink = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < repeat; ++i) {
-    const auto d = solve_checked(m, task);
+    const auto d = io::solve_pose_checked(m, task);
     const auto limbs = mechanism::stiffness_limbs(m, d);
     const auto r = stiffness::evaluate(limbs, mechanism::reference_point(m, d), W);
     sink += r.vsi + static_cast<double>(stiffness::conditioning_status(r.conditioning.span, r.D_o, h->size));
@@ -717,7 +721,7 @@ py::array_t<double> mass_matrix(const MachinePtr& h, py::handle pose, bool stric
   const auto& m = h->r.machine;
   const dynamics::MachineModel model = dynamics::dynamics_model(m);
   const auto task = task_values(m, pose, "pose", {}, strict);
-  const auto d = solve_checked(m, task);
+  const auto d = io::solve_pose_checked(m, task);
   dynamics::Workspace ws;
   dynamics::reset(m, model, d, ws);
   const std::vector<double> zero(task.size(), 0.0);
@@ -758,18 +762,6 @@ py::dict actuator_dict(const mechanism::Machine& m, const mechanism::PoseData& d
   py::dict a;
   for (const auto& x : io::actuator_readings(m, d)) a[py::str(x.name)] = x.value;
   return a;
-}
-
-mechanism::PoseData solve_checked(const mechanism::Machine& m, const std::vector<double>& task) {
-  // the CLI's solve_pose_checked (apps/pkm/machine_args.cpp): the same message
-  mechanism::PoseData d;
-  mechanism::reset_to_home(m, d);
-  const PoseStatus s = mechanism::close_loops(m, task, d);
-  if (s != PoseStatus::ok)
-    throw PoseError(s, fmt::format("{}: {}{}", m.name, s == PoseStatus::unreachable ? "outside the workspace: " : "",
-                                   d.message.empty() ? fmt::format("{} at {}", to_string(s), describe_task(m, task))
-                                                     : d.message));
-  return d;
 }
 
 void bind_machine(py::module_& mod) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
 #include "pkm/mechanism/pose.hpp"
 
 namespace pkm::dynamics {

@@ -58,15 +58,6 @@ Formats parse_formats(const std::string& text) {
   return f;
 }
 
-double round_significant(double v, int digits) {
-  if (!std::isfinite(v) || v == 0) return v;
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  double r = v;
-  std::from_chars(buf, buf + std::strlen(buf), r);
-  return r;
-}
-
 namespace {
 
 /// Shortest round-trip text of v into p (at most 24 characters); nothing for NaN.
