@@ -25,8 +25,12 @@
 
 #include "pkm/core/units.hpp"
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
+#include "pkm/mechanism/limbs.hpp"
+#include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
-#include "pkm/mechanism/sweep.hpp"
+#include "pkm/mechanism/vsi.hpp"
 #include "pkm/stiffness/assembly.hpp"
 #include "support/tolerances.hpp"
 

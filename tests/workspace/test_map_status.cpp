@@ -11,6 +11,8 @@
 
 #include "pkm/core/units.hpp"
 #include "pkm/io/machine_format1.hpp"
+#include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
 #include "pkm/mechanism/pose.hpp"
 #include "pkm/workspace/vsi_map.hpp"
 

@@ -5,6 +5,7 @@
 
 #include "pkm/core/error.hpp"
 #include "pkm/io/machine_file.hpp"
+#include "pkm/machines/registry.hpp"
 #include "pkm/machines/upr_pru/file.hpp"
 #include "support/reference.hpp"
 
