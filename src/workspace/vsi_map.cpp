@@ -33,6 +33,11 @@ struct RowState {
   bool have_last = false;
 };
 
+/// Moves `to` to the configuration of `from` and nothing else: `to` keeps its own solver memory
+/// (PoseData::work: the predictor's previous poses along the row). A plain copy (`to = from`,
+/// deep since PoseData is a value) would also bring `from`'s memory, so that the next Newton
+/// start after a failed pose differs and kappa moves in the last digits (2.2e-13 relative on an
+/// Exechon map past its joint limits); the maps keep the numbers they have always printed.
 void keep(const mechanism::PoseData& from, mechanism::PoseData& to) {
   to.pose = from.pose;
   to.head = from.head;
