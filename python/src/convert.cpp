@@ -67,8 +67,17 @@ std::vector<double> task_values(const mechanism::Machine& m, py::handle pose, co
   std::vector<double> task(k, 0.0);
   std::vector<bool> set(k, false);
   if (pose.is_none()) {
-    if (free.size() < k)
-      throw InvalidInput(fmt::format("{}: None; give the task coordinates of {} as a dict: {}", what, m.name, task_names(m)));
+    if (free.size() < k) {
+      if (free.empty())
+        throw InvalidInput(fmt::format("{}: None; give the task coordinates of {} as a dict: {}", what, m.name, task_names(m)));
+      std::vector<std::string> missing;  // a map's pose: the coordinates off the grid, as the CLI's --pose
+      for (std::size_t i = 0; i < k; ++i)
+        if (std::find(free.begin(), free.end(), m.task[i].name) == free.end())
+          missing.push_back(fmt::format("{} ({}, home {:g})", m.task[i].name, task_unit(m, i),
+                                        (m.task[i].pose_index >= 0 ? m.home(m.task[i].pose_index) : 0.0) / task_scale(m, i)));
+      throw InvalidInput(fmt::format("{}: None; give the task coordinates off the grid of {} as a dict: {}", what, m.name,
+                                     fmt::join(missing, ", ")));
+    }
   } else if (is_mapping(pose)) {
     py::dict d;
     try {  // a dict as it is; another mapping copied into one

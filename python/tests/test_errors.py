@@ -62,6 +62,10 @@ def test_pose_messages():
         m.stiffness(m.home, wrench=[0] * 6)
     with pytest.raises(pkm.InvalidInput, match="outside the magnitudes"):
         m.stiffness(m.home, wrench=[1e300, 0, 0, 0, 0, 0])
+    # a map without its pose names the coordinates off the grid, with their home values (as the
+    # CLI's vsi-map without --pose)
+    with pytest.raises(pkm.InvalidInput, match=r"off the grid of .*: z \(mm, home 789.898\)$"):
+        m.vsi_map({"a": (-5, 5, 3), "b": (-5, 5, 3)}, wrench=W)
 
 
 HOSTILE = [None, math.nan, math.inf, -math.inf, "790", b"790", True, [], [1, 2], object(), {1: 2}, {"z": None},
