@@ -68,6 +68,7 @@ expect_exit 2 "101-limbs.yaml:6:3: 101 limbs; pkm reads at most 100" "$PKM" mach
 expect_exit 2 "10001 parameters; pkm reads at most 10000" "$PKM" machine check "$H/10001-params.yaml" --no-figure
 short_stderr 1000 "10001 parameters"
 expect_exit 2 "cannot evaluate" "$PKM" machine check "$H/long-expr.yaml" --no-figure
+short_stderr 1000 "an error in a 200 kB expression"
 
 # 3. nothing non-finite with exit 0: wrenches outside the representable range are refused
 for w in 1e308,0,0,0,0,0 1e-160,0,0,0,0,0 1e-300,0,0,0,0,0 1e200,1,1,1,1,1; do
@@ -97,7 +98,6 @@ sed 's/^home: {x: 0/point: [1e200, 0, 0]\nhome: {x: 0/' "$demo" > "$H/far-point.
 expect_exit 2 "far-point.yaml:8:8: the reference point o lies 1e+200 mm from the platform origin, more than 1e+06 times" \
   "$PKM" machine check "$H/far-point.yaml" --no-figure
 expect_exit 2 "its point is beyond 1e+12 mm from the base origin" "$PKM" machine check "$demo" --set h=1e300 --no-figure
-short_stderr 1000 "an error in a 200 kB expression"
 
 # 4. scale: the 3-PRS with every length (geometry, sections, ranges, slide limits) times s is the
 # same machine: the mobility check passes, a pose closes with status ok, the VSI under the
