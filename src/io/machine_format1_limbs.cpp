@@ -8,6 +8,7 @@
 
 #include "format1_parts.hpp"
 #include "pkm/core/error.hpp"
+#include "pkm/io/machine_format1.hpp"
 
 namespace pkm::io::detail {
 
@@ -235,16 +236,19 @@ void read_segment(Format1Reader& r, const YAML::Node& node, const std::string& w
   if (from && to) {
     s.from = from->first;
     s.to = to->first;
+    // an end beyond the coordinates' limit is named as such (machine_format1.cpp), not also
+    // as a segment of zero length (its length is lost in the rounding of its coordinates)
+    const auto near = [](const Vec3& x) { return x.cwiseAbs().maxCoeff() <= max_coordinate_mm; };
     const auto known = [&](const SegmentEnd& e) {
       return e.joint < 0 || points_ok[static_cast<std::size_t>(e.joint)];
     };
     const double L = (to->second - from->second).norm();
     // relative to the ends' distances from the base origin (the rounding of their coordinates),
     // not 1e-9 mm: a segment of a machine scaled down to 1 um is still a segment
-    if (known(s.from) && known(s.to) && !(L > 1e-9 * std::max(to->second.norm(), from->second.norm()))) {
+    if (known(s.from) && known(s.to) && near(from->second) && near(to->second) && !(L > 1e-9 * std::max(to->second.norm(), from->second.norm()))) {
       r.problem(node, fmt::format("'{}' has zero length at home (from and to are the same point)", where));
       good = false;
-    } else if (known(s.from) && known(s.to)) {
+    } else if (known(s.from) && known(s.to) && L > 0) {
       axis = (to->second - from->second) / L;
     }
   } else {

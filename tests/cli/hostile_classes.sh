@@ -98,6 +98,7 @@ sed 's/^home: {x: 0/point: [1e200, 0, 0]\nhome: {x: 0/' "$demo" > "$H/far-point.
 expect_exit 2 "far-point.yaml:8:8: the reference point o lies 1e+200 mm from the platform origin, more than 1e+06 times" \
   "$PKM" machine check "$H/far-point.yaml" --no-figure
 expect_exit 2 "its point is beyond 1e+12 mm from the base origin" "$PKM" machine check "$demo" --set h=1e300 --no-figure
+grep -q "zero length" "$TMP/stderr" && { echo "FAIL: segments between joints beyond the coordinates' limit are also called zero-length"; fails=$((fails + 1)); }
 
 # 4. scale: the 3-PRS with every length (geometry, sections, ranges, slide limits) times s is the
 # same machine: the mobility check passes, a pose closes with status ok, the VSI under the
