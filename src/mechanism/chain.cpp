@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "pkm/beam/segment.hpp"
 #include "pkm/core/error.hpp"
 #include "work.hpp"
 
@@ -156,13 +157,17 @@ void reset_to_home(const Machine& m, PoseData& d) {
     if (!task[static_cast<std::size_t>(k)]) w->free_index[static_cast<std::size_t>(w->n_free++)] = k;
   d.q.assign(m.limbs.size(), {});
   w->limbs.resize(m.limbs.size());
-  int off = 0, joint_off = 0;
+  int off = 0, joint_off = 0, segment_off = 0;
+  w->segment_H.clear();
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const Limb& L = m.limbs[i];
     LimbLayout& lay = w->limbs[i];
     lay.offset = off;
     lay.joint_offset = joint_off;
     joint_off += static_cast<int>(L.joints.size());
+    lay.segment_offset = segment_off;
+    segment_off += static_cast<int>(L.segments.size());
+    for (const auto& sg : L.segments) w->segment_H.push_back(beam::section_compliance(sg.section, sg.material));
     lay.freedoms = 0;
     for (std::size_t j = 0; j < L.joints.size(); ++j) {
       if (static_cast<int>(j) == L.actuated) lay.actuated_col = lay.freedoms;

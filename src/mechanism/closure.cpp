@@ -80,7 +80,9 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
   return r_max;
 }
 
-/// In-place Cholesky of the lower triangle of an SPD matrix; false unless every pivot > 0.
+/// In-place Cholesky of the lower triangle of an SPD matrix A = L L^T, with the reciprocals of
+/// L's pivots on the diagonal (the substitutions below multiply: one division a pivot, not one
+/// a pivot and right-hand side); false unless every pivot > 0.
 template <typename Mat>
 bool cholesky_lower(Mat& A) {
   const Eigen::Index n = A.rows();
@@ -88,25 +90,25 @@ bool cholesky_lower(Mat& A) {
     double dj = A(j, j);
     for (Eigen::Index k = 0; k < j; ++k) dj -= A(j, k) * A(j, k);
     if (!(dj > 0)) return false;
-    const double l = std::sqrt(dj);
-    A(j, j) = l;
+    const double inv = 1.0 / std::sqrt(dj);
+    A(j, j) = inv;
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double s = A(i, j);
       for (Eigen::Index k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
-      A(i, j) = s / l;
+      A(i, j) = s * inv;
     }
   }
   return true;
 }
 
-/// x := L^-1 x (forward substitution on the lower factor L), x of size n at x[0], stride 1.
+/// x := L^-1 x (forward substitution on the factor of cholesky_lower()), x of size n at x[0].
 template <typename Mat>
 void forward(const Mat& L, double* x) {
   const Eigen::Index n = L.rows();
   for (Eigen::Index i = 0; i < n; ++i) {
     double s = x[i];
     for (Eigen::Index k = 0; k < i; ++k) s -= L(i, k) * x[k];
-    x[i] = s / L(i, i);
+    x[i] = s * L(i, i);
   }
 }
 /// x := L^-T x (back substitution).
@@ -116,7 +118,7 @@ void backward(const Mat& L, double* x) {
   for (Eigen::Index i = n - 1; i >= 0; --i) {
     double s = x[i];
     for (Eigen::Index k = i + 1; k < n; ++k) s -= L(k, i) * x[k];
-    x[i] = s / L(i, i);
+    x[i] = s * L(i, i);
   }
 }
 

@@ -52,16 +52,35 @@ bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
   return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
 }
 
+/// The compliance C += Wl^T G Wl of one segment for the wrench basis W (6 x 6, its columns
+/// beyond the basis zero: fixed-size products), Wl the basis moved to p0 in the local frame F
+/// (beam::segment_compliance(), the same sums).
+void add_segment(const Vec3& p0, const Mat3& F, const beam::Cantilever& G, const Mat6& W, Mat6& C) {
+  Mat6 Wl;
+  Eigen::Matrix<double, 3, 6> M0 = W.bottomRows<3>();
+  for (int j = 0; j < 6; ++j) M0.col(j) -= p0.cross(W.col(j).head<3>());
+  Wl.topRows<3>().noalias() = F.transpose() * W.topRows<3>();
+  Wl.bottomRows<3>().noalias() = F.transpose() * M0;
+  Mat6 GW = G.diag.asDiagonal() * Wl;
+  GW.row(1) += G.c13 * Wl.row(3);
+  GW.row(3) += G.c13 * Wl.row(1);
+  GW.row(0) += G.c04 * Wl.row(4);
+  GW.row(4) += G.c04 * Wl.row(0);
+  C.noalias() += Wl.transpose() * GW;
+}
+
 /// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular).
 PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
-                    const Mat3* link_R, const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T,
-                    int actuated_col, const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
-  using Compliance = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using Transposed = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+                    const Mat3* link_R, const Vec6* segment_H,
+                    const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                    const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
   const auto k = wb.W_O.cols();
   if (k == 0) return PoseStatus::ok;
-  Compliance C = Compliance::Zero(k, k);
-  for (const auto& sg : L.segments) {
+  Mat6 W = Mat6::Zero();
+  W.leftCols(k) = wb.W_O;
+  Mat6 C = Mat6::Zero();
+  for (std::size_t s = 0; s < L.segments.size(); ++s) {
+    const Segment& sg = L.segments[s];
     beam::Segment b;
     b.p0 = sg.from.joint >= 0 ? frames[sg.from.joint].point : Vec3(d.p + d.R * sg.from.platform_point);
     b.p1 = sg.to.joint >= 0 ? frames[sg.to.joint].point : Vec3(d.p + d.R * sg.to.platform_point);
@@ -70,37 +89,38 @@ PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, c
     // the section's y turned with its link; any normal for an axisymmetric section
     b.x_hint = sg.oriented() ? (sg.from.joint >= 0 ? Vec3(link_R[sg.from.joint] * sg.y) : Vec3(R_platform * sg.y))
                              : Vec3((b.p1 - b.p0).unitOrthogonal());
-    const auto G = beam::cantilever_compliance(len, beam::section_compliance(sg.section, sg.material));
-    C += beam::segment_compliance(b.p0, b.local_frame(), G, wb.W_O);
+    add_segment(b.p0, b.local_frame(), beam::cantilever_compliance(len, segment_H[s]), W, C);
   }
   const bool spring = L.actuated >= 0 && L.joints[static_cast<std::size_t>(L.actuated)].stiffness > 0;
   if (spring) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> a = wb.W_O.transpose() * T.col(actuated_col);
-    C += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
+    const Vec6 a = W.transpose() * T.col(actuated_col);
+    C.noalias() += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
   }
   if (L.segments.empty() && !spring) return PoseStatus::singular;
-  // C = L L^T (lower triangle of Lc), every pivot positive and above singular_tolerance C(j, j)
-  Compliance Lc = C;
+  // C = L L^T on its leading k x k block (lower triangle of C, in place), every pivot positive
+  // and above singular_tolerance C(j, j)
+  double inv_pivot[6];
   for (Eigen::Index j = 0; j < k; ++j) {
-    double dj = Lc(j, j);
-    for (Eigen::Index i = 0; i < j; ++i) dj -= Lc(j, i) * Lc(j, i);
-    if (!(dj > 0) || !(dj > stiffness::singular_tolerance * C(j, j))) return PoseStatus::singular;
-    const double l = std::sqrt(dj), inv = 1.0 / l;
-    Lc(j, j) = l;
+    const double cjj = C(j, j);
+    double dj = cjj;
+    for (Eigen::Index i = 0; i < j; ++i) dj -= C(j, i) * C(j, i);
+    if (!(dj > 0) || !(dj > stiffness::singular_tolerance * cjj)) return PoseStatus::singular;
+    const double inv = 1.0 / std::sqrt(dj);
+    inv_pivot[j] = inv;
     for (Eigen::Index r = j + 1; r < k; ++r) {
-      double s = Lc(r, j);
-      for (Eigen::Index i = 0; i < j; ++i) s -= Lc(r, i) * Lc(j, i);
-      Lc(r, j) = s * inv;
+      double s = C(r, j);
+      for (Eigen::Index i = 0; i < j; ++i) s -= C(r, i) * C(j, i);
+      C(r, j) = s * inv;
     }
   }
-  // W C^-1 W^T = B^T B with L B = W^T
-  Transposed B = wb.W_O.transpose();
+  // W C^-1 W^T = B^T B with L B = W^T (B: the first k rows)
+  Mat6 B = W.transpose();
   for (Eigen::Index r = 0; r < k; ++r) {
-    for (Eigen::Index i = 0; i < r; ++i) B.row(r) -= Lc(r, i) * B.row(i);
-    B.row(r) /= Lc(r, r);
+    for (Eigen::Index i = 0; i < r; ++i) B.row(r) -= C(r, i) * B.row(i);
+    B.row(r) *= inv_pivot[r];
   }
   for (int b = 0; b < 6; ++b)
-    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).dot(B.col(b));
+    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).head(k).dot(B.col(b).head(k));
   return PoseStatus::ok;
 }
 
@@ -117,7 +137,7 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
       const WrenchBasis& wb = w.wrenches[i];
       if (wb.rank_all != lay.rank_all || !wb.actuation_ok) return PoseStatus::singular;
       const auto jo = static_cast<std::size_t>(lay.joint_offset);
-      const PoseStatus s = add_limb(m.limbs[i], d, w, &w.frames[jo], &w.link_R[jo],
+      const PoseStatus s = add_limb(m.limbs[i], d, w, &w.frames[jo], &w.link_R[jo], w.segment_H.data() + lay.segment_offset,
                                     w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, wb, R_platform, K_O);
       if (s != PoseStatus::ok) return s;
     }
@@ -127,7 +147,7 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
       limb_state(m, static_cast<int>(i), d.q[i].data(), d.p, w.L, s);
       if (s.rank_all != w.limbs[i].rank_all || !s.actuation_ok) return PoseStatus::singular;
       const PoseStatus st =
-          add_limb(m.limbs[i], d, w, s.frames.data(), s.link_R.data(), s.T, s.actuated_col, s, R_platform, K_O);
+          add_limb(m.limbs[i], d, w, s.frames.data(), s.link_R.data(), w.segment_H.data() + w.limbs[i].segment_offset, s.T, s.actuated_col, s, R_platform, K_O);
       if (st != PoseStatus::ok) return st;
     }
   }

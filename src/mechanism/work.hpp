@@ -28,7 +28,18 @@ inline Mat3 exp_so3(const Vec3& s) {
   return Eigen::AngleAxisd(a, s / a).toRotationMatrix();
 }
 /// log of a rotation matrix: the rotation vector (rad), angle in [0, pi].
+/// Below 60 deg (the closure's residuals, the S joints' steps) from the skew part directly:
+/// w = vee(R - R^T) = 2 sin(angle) axis, angle = atan2(|w| / 2, (tr R - 1) / 2), both to a few
+/// eps relative (no cancellation: the two entries of each difference have opposite signs near
+/// the identity); beyond, through Eigen's quaternion.
 inline Vec3 log_so3(const Mat3& R) {
+  const double c = 0.5 * (R.trace() - 1.0);
+  if (c > 0.5) {
+    const Vec3 w(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+    const double s2 = w.norm();  // 2 sin(angle)
+    if (!(s2 > 0)) return Vec3::Zero();
+    return (std::atan2(0.5 * s2, c) / s2) * w;
+  }
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
 }
@@ -152,6 +163,7 @@ struct WrenchBasis {
 struct LimbLayout {
   int offset = 0;         ///< first freedom in the flat joint vector
   int joint_offset = 0;   ///< first joint in the flat per-joint arrays
+  int segment_offset = 0; ///< first segment in the flat per-segment arrays
   int freedoms = 0;       ///< number of freedoms
   int actuated_col = -1;  ///< freedom index (within the limb) of the actuated joint, or -1
   int rank_all = 0;       ///< rank of all joint twists at home
@@ -187,7 +199,8 @@ struct mechanism::PoseData::Work {
   Eigen::Matrix<double, 6, Eigen::Dynamic> Jt;
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> F;
   Eigen::VectorXd e, g, dx, colscale;       ///< residual, gradient, step, column scales
-  /// Per limb: the Cholesky factor of its diagonal block of the normal matrix and L^-1 of its
+  /// Per limb: the Cholesky factor of its diagonal block of the normal matrix (the reciprocals of
+  /// its pivots on the diagonal, closure.cpp) and L^-1 of its
   /// coupling with the free coordinates (the Schur complement solve of solve_step()).
   using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLimbFreedoms, kMaxLimbFreedoms>;
   using Coupling = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLimbFreedoms, 6>;
@@ -198,6 +211,9 @@ struct mechanism::PoseData::Work {
   /// frame and the rotation from home of the link after it.
   std::vector<JointFrame> frames;
   std::vector<Mat3> link_R;
+  /// Per segment of every limb (LimbLayout::segment_offset): its section compliance
+  /// beam::section_compliance() (constant: computed once by reset_to_home()).
+  std::vector<Vec6> segment_H;
   /// Per limb, from the rank test of the last successful close_loops(): its wrench system.
   std::vector<WrenchBasis> wrenches;
   /// The configuration those belong to (valid when solved): vsi() uses them when d is still
