@@ -1,5 +1,6 @@
 #include "pkm/machining/any_machine.hpp"
 
+#include <algorithm>
 #include <Eigen/QR>
 #include <cmath>
 #include <fmt/format.h>
@@ -21,7 +22,10 @@ Vec3 tool_direction_home(const mech::Machine& m) {
     if (it->type == mech::JointType::R) {
       const Vec3 d = m.head.tool - it->at;
       const double n = d.norm();
-      return n > 1e-9 * std::max(1.0, mech::machine_size(m)) ? Vec3(d / n) : Vec3(-Vec3::UnitZ());
+      // relative to the machine's size and the rounding of the points (no 1 mm floor: a machine
+      // scaled by s has the same tool direction)
+      return n > 1e-9 * std::max({mech::machine_size(m), it->at.norm(), m.head.tool.norm()}) ? Vec3(d / n)
+                                                                                           : Vec3(-Vec3::UnitZ());
     }
   return -Vec3::UnitZ();
 }

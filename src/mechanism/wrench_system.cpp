@@ -81,37 +81,45 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
 template <int n>
 bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
                      const Vec3& c, double L, WrenchBasis& s) {
-  // (n fixed: the loops unroll)
-  Mat6 M;
+  // (n fixed: the loops unroll; rank_column() inlined, its slide factor computed once)
+  using Cols = Eigen::Matrix<double, 6, n>;
+  Cols M;
+  const double slide = std::ldexp(1.0, std::ilogb(L));
   double k_act = 1;  // rank_column()'s factor on the actuated twist
+  const auto column = [&](int q, double& k) {
+    const auto t = T.col(q);
+    const Vec3 w = t.template tail<3>();
+    Vec6 col;
+    col << (t.template head<3>() + w.cross(c)) / L, w;
+    k = w.isZero(0.0) ? slide : 1.0;
+    if (k != 1.0) col *= k;
+    return col;
+  };
+  double k;
   for (int q = 0, r = 0; q < n; ++q)
-    if (q != actuated_col) M.col(r++) = rank_column(T.col(q), c, L);
-  if (actuated_col >= 0) M.col(n - 1) = rank_column(T.col(actuated_col), c, L, k_act);
-  // Householder reflections H_k = I - beta_k v_k v_k^T (v_k zero above row k)
-  Mat6 V = Mat6::Zero();
-  double beta[6];
-  for (int k = 0; k < n; ++k) {
-    double x2 = 0;
-    for (int i = k; i < 6; ++i) x2 += M(i, k) * M(i, k);
+    if (q != actuated_col) M.col(r++) = column(q, k);
+  if (actuated_col >= 0) M.col(n - 1) = column(actuated_col, k_act);
+  // Householder reflections H_k = I - beta_k v_k v_k^T (v_k zero above row k), on whole
+  // columns (the zeros above row k leave those rows exact): fixed-size vector operations
+  Cols V;
+  double beta[n];
+  for (int k0 = 0; k0 < n; ++k0) {
+    Vec6 v = M.col(k0);
+    v.head(k0).setZero();
+    const double x2 = v.squaredNorm();
     if (!(x2 > 0)) return false;
-    const double x0 = M(k, k), alpha = x0 >= 0 ? -std::sqrt(x2) : std::sqrt(x2);
-    for (int i = k; i < 6; ++i) V(i, k) = M(i, k);
-    V(k, k) = x0 - alpha;
-    const double v2 = x2 - x0 * x0 + V(k, k) * V(k, k);
-    beta[k] = 2.0 / v2;
-    M(k, k) = alpha;
-    for (int i = k + 1; i < 6; ++i) M(i, k) = 0;
-    for (int j = k + 1; j < n; ++j) {
-      double d = 0;
-      for (int i = k; i < 6; ++i) d += V(i, k) * M(i, j);
-      d *= beta[k];
-      for (int i = k; i < 6; ++i) M(i, j) -= d * V(i, k);
-    }
+    const double x0 = v(k0), alpha = x0 >= 0 ? -std::sqrt(x2) : std::sqrt(x2);
+    v(k0) = x0 - alpha;
+    beta[k0] = 2.0 / (x2 - x0 * x0 + v(k0) * v(k0));
+    V.col(k0) = v;
+    M.col(k0).tail(6 - k0).setZero();
+    M(k0, k0) = alpha;
+    for (int j = k0 + 1; j < n; ++j) M.col(j) -= (beta[k0] * v.dot(M.col(j))) * v;
   }
   // the independence bound from R (n x n, upper): |R|_F^2 |R^-1|_F^2 < 1e12
   double r2 = 0, ri2 = 0;
-  Mat6 Ri = Mat6::Zero();
-  double inv[6];
+  Eigen::Matrix<double, n, n> Ri;
+  double inv[n];
   for (int j = 0; j < n; ++j) inv[j] = 1.0 / M(j, j);
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i <= j; ++i) r2 += M(i, j) * M(i, j);
@@ -119,23 +127,20 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
     Ri(j, j) = inv[j];
     for (int i = j - 1; i >= 0; --i) {
       double acc = 0;
-      for (int k = i + 1; k <= j; ++k) acc += M(i, k) * Ri(k, j);
+      for (int k1 = i + 1; k1 <= j; ++k1) acc += M(i, k1) * Ri(k1, j);
       Ri(i, j) = -acc * inv[i];
     }
     for (int i = 0; i <= j; ++i) ri2 += Ri(i, j) * Ri(i, j);
   }
   if (!(1.0 > 1e-12 * r2 * ri2)) return false;
-  // Q = H_0 ... H_{n-1}: only its columns n - 1.. (n.. without an actuated joint) are needed
-  const int first = actuated_col >= 0 ? n - 1 : n;
-  Eigen::Matrix<double, 6, 6> Q = Mat6::Zero();
-  for (int j = first; j < 6; ++j) Q(j, j) = 1;
-  for (int k = n - 1; k >= 0; --k)
-    for (int j = first; j < 6; ++j) {
-      double d = 0;
-      for (int i = k; i < 6; ++i) d += V(i, k) * Q(i, j);
-      d *= beta[k];
-      for (int i = k; i < 6; ++i) Q(i, j) -= d * V(i, k);
-    }
+  // Q = H_0 ... H_{n-1} (whole: a fixed-size rank-one update a reflection); only its columns
+  // n - 1.. (n.. without an actuated joint) are used
+  Mat6 Q = Mat6::Identity();
+  for (int k0 = n - 1; k0 >= 0; --k0) {
+    const Vec6 v = V.col(k0);
+    const Eigen::Matrix<double, 1, 6> d = beta[k0] * (v.transpose() * Q);
+    Q.noalias() -= v * d;
+  }
   s.rank_all = n;
   s.n_act = actuated_col >= 0 ? 1 : 0;
   s.rank_passive = n - s.n_act;

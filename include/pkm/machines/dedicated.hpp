@@ -57,8 +57,10 @@ std::optional<Model> model_from_format1(const std::vector<std::pair<std::string,
 /// True when every name in `set` is a parameter of `table` (the dedicated model has it).
 template <class Model>
 bool names_only_fields(const io::Parameters& set, const std::vector<Format1Field<Model>>& table) {
-  for (const auto& [name, v] : set)
+  for (const auto& entry : set) {  // (no structured binding: clang before 16 cannot capture one)
+    const auto& name = entry.first;
     if (std::none_of(table.begin(), table.end(), [&](const auto& f) { return name == f.parameter; })) return false;
+  }
   return true;
 }
 
