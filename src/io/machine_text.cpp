@@ -2,7 +2,9 @@
 #include "machine_text.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,23 +54,60 @@ void require_utf8(const std::string& text, const std::string& label) {
                                  label, line, column, static_cast<unsigned char>(text[bad])));
 }
 
+namespace {
+
+/// Counts the documents of a YAML stream and notes where each starts (yaml-cpp's event parser).
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+std::string invalid_yaml(const std::string& label, const YAML::Mark& mark, const std::string& what) {
+  return fmt::format("{}:{}:{}: not a valid YAML file: {}", label, mark.line + 1, mark.column + 1, what);
+}
+
+}  // namespace
+
 YAML::Node parse_one_document(const std::string& text, const std::string& label) {
   if (text.size() > max_machine_file_bytes)
     throw InvalidInput(fmt::format("{}: the machine text has {} bytes; pkm reads machine files of at most {} bytes (1 MiB)",
                                    label, text.size(), max_machine_file_bytes));
   require_utf8(text, label);
-  std::vector<YAML::Node> docs;
+  // At most two documents are read, by the event parser, not by YAML::LoadAll: on some invalid
+  // text (a ',' where a node should start) yaml-cpp 0.7's LoadAll loops for ever, adding empty
+  // documents without reading on (yaml-cpp issue 1040; found by fuzz/format1). There the parser
+  // starts the next document where the last one started: no progress, an error at that place.
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts docs;
+    for (int n = 0; n < 2 && parser.HandleNextDocument(docs); ++n) {
+    }
+    if (docs.starts.size() > 1) {
+      const YAML::Mark& first = docs.starts[0];
+      const YAML::Mark& second = docs.starts[1];
+      if (second.pos == first.pos) {
+        const auto at = static_cast<std::size_t>(std::max(first.pos, 0));
+        throw InvalidInput(invalid_yaml(label, first,
+                                        at < text.size() ? fmt::format("unexpected '{}' where a node should start",
+                                                                       printable(text.substr(at, 1)))
+                                                         : std::string("no node where one should start")));
+      }
+      throw InvalidInput(fmt::format("{}{}: a second YAML document (after '---'); a machine file holds one document", label,
+                                     second.line >= 0 ? fmt::format(":{}:{}", second.line + 1, second.column + 1) : ""));
+    }
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InvalidInput(fmt::format("{}:{}:{}: not a valid YAML file: {}", label, e.mark.line + 1, e.mark.column + 1, e.msg));
+    throw InvalidInput(invalid_yaml(label, e.mark, e.msg));
   }
-  if (docs.size() > 1) {
-    const auto mark = docs[1].Mark();
-    throw InvalidInput(fmt::format("{}{}: a second YAML document (after '---'); a machine file holds one document", label,
-                                   mark.line >= 0 ? fmt::format(":{}:{}", mark.line + 1, mark.column + 1) : ""));
-  }
-  return docs.empty() ? YAML::Node() : docs.front();
 }
 
 }  // namespace pkm::io::detail

@@ -56,6 +56,12 @@ grep -q "internal error" "$TMP/stderr" && { echo "FAIL: --out with a 300-charact
 
 # 6. a second YAML document is an error, not silently ignored
 expect_exit 2 "a second YAML document" "$PKM" machine check "$H/second-doc.yaml" --no-figure
+# a ',' where a node should start: yaml-cpp's LoadAll looped for ever on it (found by fuzz/format1)
+printf ',' > "$H/comma.yaml"
+expect_exit 2 "comma.yaml:1:1: not a valid YAML file: unexpected ','" timeout 20 "$PKM" machine check "$H/comma.yaml" --no-figure
+sed 's/^# (cos phi_i, sin phi_i, 0)/, (cos phi_i, sin phi_i, 0)/' "$SRC/machines/3-prs.yaml" > "$H/comma-line.yaml"
+expect_exit 2 "comma-line.yaml:10:1: not a valid YAML file: unexpected ','" timeout 20 "$PKM" stiffness --machine "$H/comma-line.yaml" \
+  --pose z=800,a=0,b=0 --wrench $W
 
 # 5. bounded inputs and bounded messages
 expect_exit 2 "pkm reads machine files of at most 1048576 bytes" "$PKM" machine check "$H/big.yaml" --no-figure

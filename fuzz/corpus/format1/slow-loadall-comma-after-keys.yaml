@@ -1,0 +1,3 @@
+format: pkm-machine/1
+name: x
+,
