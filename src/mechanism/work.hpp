@@ -122,7 +122,7 @@ inline Vec6 scaled_twist(const Vec6& T_O, const Vec3& c, double L) {
 /// A wrench about O from its scaled form about c ([L f; m_c], reciprocal to scaled twists).
 inline Vec6 unscaled_wrench(const Vec6& Ws_c, const Vec3& c, double L) {
   Vec6 W;
-  W.head<3>() = Ws_c.head<3>() / L;
+  W.head<3>() = Ws_c.head<3>() * (1.0 / L);
   W.tail<3>() = Ws_c.tail<3>() + c.cross(W.head<3>());
   return W;
 }

@@ -33,7 +33,7 @@ int null_space(const ScaledT& A, spatial::ScrewSet& N) {
 /// limb compliance ill-conditioned, falsely singular, at isolated poses of the Exechon).
 Vec6 constraint_wrench(const Vec6& n, const Vec3& c, double L) {
   Vec6 W = unscaled_wrench(n, c, L);
-  W /= n.head<3>().norm() > 1e-3 ? W.head<3>().norm() : W.tail<3>().norm();
+  W *= 1.0 / (n.head<3>().norm() > 1e-3 ? W.head<3>().norm() : W.tail<3>().norm());  // (one division)
   return W;
 }
 
@@ -84,13 +84,13 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
   // (n fixed: the loops unroll; rank_column() inlined, its slide factor computed once)
   using Cols = Eigen::Matrix<double, 6, n>;
   Cols M;
-  const double slide = std::ldexp(1.0, std::ilogb(L));
+  const double slide = std::ldexp(1.0, std::ilogb(L)), inv_L = 1.0 / L;
   double k_act = 1;  // rank_column()'s factor on the actuated twist
   const auto column = [&](int q, double& k) {
     const auto t = T.col(q);
     const Vec3 w = t.template tail<3>();
     Vec6 col;
-    col << (t.template head<3>() + w.cross(c)) / L, w;
+    col << (t.template head<3>() + w.cross(c)) * inv_L, w;
     k = w.isZero(0.0) ? slide : 1.0;
     if (k != 1.0) col *= k;
     return col;
@@ -146,8 +146,8 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
   s.rank_passive = n - s.n_act;
   s.actuation_ok = true;
   s.W_O.resize(6, s.n_act + 6 - n);
-  // (M / k_act is exact, k_act a power of two: the same division as without the column's scaling)
-  if (s.n_act) s.W_O.col(0) = unscaled_wrench(Q.col(n - 1) / (M(n - 1, n - 1) / k_act), c, L);
+  // (k_act is a power of two: the same factor as without the column's scaling, to the last bit)
+  if (s.n_act) s.W_O.col(0) = unscaled_wrench(Q.col(n - 1) * (k_act / M(n - 1, n - 1)), c, L);
   for (int q = n; q < 6; ++q) s.W_O.col(s.n_act + q - n) = constraint_wrench(Q.col(q), c, L);
   return true;
 }
