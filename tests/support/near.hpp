@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -63,7 +64,10 @@ double scaled_error(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<
 /// Tolerances shared by the suite.
 struct Tol {
   static constexpr double exact = 1e-12;        ///< same quantity, two exact formulas
-  static constexpr double roundoff = 1e-9;      ///< same quantity through different arithmetic
+  /// the same quantity through different arithmetic: round-off, 100 eps relative (1e-9 before it
+  /// was written as a multiple of eps); used for MuJoCo's two inverse-dynamics routes (measured
+  /// 3.7e-16, 1.7 eps)
+  static constexpr double roundoff = 100 * std::numeric_limits<double>::epsilon();
 };
 
 }  // namespace pkm::test

@@ -61,7 +61,10 @@ namespace pkm::test::ptt {
 struct PttTol {
   static constexpr double fd_central = 1e-6;          ///< central differences with h ~ 1e-4..1e-5 (relative)
   static constexpr double second_formulation = 1e-6;  ///< Lagrange (FD of M and U) vs Kane, relative
-  static constexpr double roundoff = 1e-9;            ///< same quantity through different arithmetic
+  /// the same quantity through different arithmetic (M q'' + C q' + G against Kane's sum, the
+  /// coupling parts): round-off, 100 eps relative to the quantity (1e-9 before it was written as a
+  /// multiple of eps). Measured: 3.5e-15 (15.6 eps, the worst entry over the trajectory).
+  static constexpr double roundoff = 100 * tol::eps;
   /// joint_space's M against the polarised kinetic energy (relative to the largest entry), and
   /// the normalised couplings of both: round-off, amplified by the polarisation's differences
   /// of kinetic energies (M_ij = T(e_i + e_j) - T(e_i) - T(e_j), against the largest entry):
