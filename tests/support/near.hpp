@@ -63,7 +63,6 @@ double scaled_error(const Eigen::MatrixBase<A>& actual, const Eigen::MatrixBase<
 
 /// Tolerances shared by the suite.
 struct Tol {
-  static constexpr double exact = 1e-12;        ///< same quantity, two exact formulas
   /// the same quantity through different arithmetic: round-off, 100 eps relative (1e-9 before it
   /// was written as a multiple of eps); used for MuJoCo's two inverse-dynamics routes (measured
   /// 3.7e-16, 1.7 eps)

@@ -2,6 +2,8 @@
 // and the invariants of the assembled stiffness, over identity, random and near-singular poses.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <Eigen/Eigenvalues>
 #include <random>
 
@@ -37,7 +39,10 @@ TEST(UprPruLimbs, GenericIntegrationEqualsEq10AndEq15) {
       const Eigen::MatrixXd C = stiffness::limb_compliance(limbs[static_cast<std::size_t>(i)]);
       const Mat3 paper = up::paper_limb_compliance(m, k, i);
       SCOPED_TRACE(testing::Message() << "limb " << i << " beta " << p.beta << " gamma " << p.gamma << " z " << p.z);
-      EXPECT_TRUE(test::near_rel(C, paper, test::Tol::exact, 1e-14 * paper.cwiseAbs().maxCoeff()));
+      // two exact formulas of one compliance: round-off, 100 eps relative to each entry or to the
+      // largest (1e-12 before it was written as a multiple of eps); measured 4.1e-15 (18 eps)
+      constexpr double eps = std::numeric_limits<double>::epsilon();
+      EXPECT_TRUE(test::near_rel(C, paper, 100 * eps, 100 * eps * paper.cwiseAbs().maxCoeff()));
     }
   }
 }
