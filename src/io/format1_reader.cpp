@@ -85,7 +85,10 @@ bool Format1Reader::keys(const YAML::Node& node, const std::string& where, const
       continue;
     }
     const std::string k = kv.first.Scalar();
-    if (!seen.insert(k).second) problem(kv.first, fmt::format("'{}.{}' is given twice", where, k));
+    if (!seen.insert(k).second) {
+      problem(kv.first, fmt::format("'{}.{}' is given twice", where, k));
+      duplicate_keys = true;
+    }
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

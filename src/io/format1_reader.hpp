@@ -38,6 +38,9 @@ class Format1Reader {
   /// Records a problem that has no place in the file (e.g. a --set override).
   void problem(const std::string& msg);
   bool ok() const { return problems_.empty(); }
+  /// True once keys() has found a key given twice (the file's later keys would be read from the
+  /// first of them: what follows is not worth reporting).
+  bool duplicate_keys = false;
 
   /// Checks that `node` is a map whose keys are all in `allowed` (no duplicates) and that every
   /// key of `required` is present. Returns false (problem recorded) if `node` is not a map.

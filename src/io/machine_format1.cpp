@@ -221,6 +221,9 @@ Machine parse_tree(const YAML::Node& root, const std::string& label, const Param
   r.keys(root, "(top level)",
          {"format", "name", "description", "source", "parameters", "pose", "home", "point", "limbs", "platform", "head", "gravity"},
          {"format", "name", "pose", "home", "limbs"});
+  // a top-level key given twice: yaml-cpp reads the first, so every expression over the other
+  // (a second 'parameters:') would fail as well; the duplicate alone is the message
+  if (r.duplicate_keys) r.finish();
   if (root["format"]) {
     const auto f = r.text(root["format"], "format");
     if (f && *f != kFormat1) r.problem(root["format"], fmt::format("format is '{}', this loader reads '{}'", *f, kFormat1));

@@ -70,8 +70,24 @@ struct DocumentStarts : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-std::string invalid_yaml(const std::string& label, const YAML::Mark& mark, const std::string& what) {
-  return fmt::format("{}:{}:{}: not a valid YAML file: {}", label, mark.line + 1, mark.column + 1, what);
+/// True when line `line` (0-based) of `text` starts with whitespace that holds a tab.
+bool tab_indented(const std::string& text, int line) {
+  std::size_t at = 0;
+  for (int l = 0; l < line && at != std::string::npos; ++l) {
+    at = text.find('\n', at);
+    if (at != std::string::npos) ++at;
+  }
+  if (at == std::string::npos || line < 0) return false;
+  for (; at < text.size() && (text[at] == ' ' || text[at] == '\t'); ++at)
+    if (text[at] == '\t') return true;
+  return false;
+}
+
+std::string invalid_yaml(const std::string& text, const std::string& label, const YAML::Mark& mark,
+                         const std::string& what) {
+  return fmt::format("{}:{}:{}: not a valid YAML file: {}{}", label, mark.line + 1, mark.column + 1, what,
+                     tab_indented(text, mark.line) ? " (this line is indented with a tab: YAML indents with spaces)"
+                                                   : "");
 }
 
 }  // namespace
@@ -96,7 +112,7 @@ YAML::Node parse_one_document(const std::string& text, const std::string& label)
       const YAML::Mark& second = docs.starts[1];
       if (second.pos == first.pos) {
         const auto at = static_cast<std::size_t>(std::max(first.pos, 0));
-        throw InvalidInput(invalid_yaml(label, first,
+        throw InvalidInput(invalid_yaml(text, label, first,
                                         at < text.size() ? fmt::format("unexpected '{}' where a node should start",
                                                                        printable(text.substr(at, 1)))
                                                          : std::string("no node where one should start")));
@@ -106,7 +122,7 @@ YAML::Node parse_one_document(const std::string& text, const std::string& label)
     }
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InvalidInput(invalid_yaml(label, e.mark, e.msg));
+    throw InvalidInput(invalid_yaml(text, label, e.mark, e.msg));
   }
 }
 

@@ -62,6 +62,13 @@ expect_exit 2 "comma.yaml:1:1: not a valid YAML file: unexpected ','" timeout 20
 sed 's/^# (cos phi_i, sin phi_i, 0)/, (cos phi_i, sin phi_i, 0)/' "$SRC/machines/3-prs.yaml" > "$H/comma-line.yaml"
 expect_exit 2 "comma-line.yaml:10:1: not a valid YAML file: unexpected ','" timeout 20 "$PKM" stiffness --machine "$H/comma-line.yaml" \
   --pose z=800,a=0,b=0 --wrench $W
+# a top-level key given twice is the whole message (not also every expression over the other
+# copy); a tab in the indentation is named as such
+sed 's/^parameters: /parameters: {rb: 1}\nparameters: /' "$demo" > "$H/dup-key.yaml"
+expect_exit 2 "dup-key.yaml:4:1: '(top level).parameters' is given twice" "$PKM" machine check "$H/dup-key.yaml" --no-figure
+grep -q "(1 problem)" "$TMP/stderr" || { echo "FAIL: a duplicated top-level key is followed by other problems"; fails=$((fails + 1)); }
+sed 's/^  - name: leg1/\t- name: leg1/' "$demo" > "$H/tab.yaml"
+expect_exit 2 "this line is indented with a tab: YAML indents with spaces" "$PKM" machine check "$H/tab.yaml" --no-figure
 
 # 5. bounded inputs and bounded messages
 expect_exit 2 "pkm reads machine files of at most 1048576 bytes" "$PKM" machine check "$H/big.yaml" --no-figure
