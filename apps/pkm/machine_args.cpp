@@ -11,6 +11,7 @@
 
 #include "common.hpp"
 #include "pkm/core/units.hpp"
+#include "pkm/io/text.hpp"
 #include "pkm/machines/dedicated.hpp"
 #include "pkm/mechanism/chain.hpp"
 #include "pkm/mechanism/closure.hpp"
@@ -145,8 +146,15 @@ std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, cons
   if (i < 0) {
     std::vector<std::string> n;
     for (const auto& t : m.task) n.push_back(t.name);
-    throw InvalidInput(fmt::format("--grid: '{}' is not a task coordinate of {} (task coordinates: {})", name, m.name,
-                                   fmt::join(n, ", ")));
+    // "a:-10:10:5" (a colon for the '='): name the form it meant
+    const auto colon = name.find(':');
+    const std::string head = colon == std::string::npos ? "" : name.substr(0, colon);
+    const std::string hint = !head.empty() && m.task_index(head) >= 0
+                                 ? fmt::format("; did you mean --grid {}={}?", head, name.substr(colon + 1))
+                                 : "";
+    throw InvalidInput(fmt::format("--grid: '{}' is not a task coordinate of {} (task coordinates: {}; the form is "
+                                   "NAME=FROM:TO:N, NAME=N or NAME){}",
+                                   io::printable(name, 40), m.name, fmt::join(n, ", "), hint));
   }
   const auto k = static_cast<std::size_t>(i);
   const std::string spec = eq == std::string::npos ? "" : text.substr(eq + 1);

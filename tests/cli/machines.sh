@@ -54,6 +54,7 @@ expect_exit 0 'wrote' "$PKM" vsi-map --machine "$DEMO" --grid z=260:380:3 --grid
 head -1 "$TMP/map2/vsi.csv" | grep -qx 'z_mm,a_deg,vsi,status' || { echo "FAIL: mm/deg map header"; fails=$((fails+1)); }
 [ -e "$TMP/map2/vsi.png" ] && { echo "FAIL: --no-figures wrote a PNG"; fails=$((fails+1)); }
 expect_exit 2 "'q' is not a task coordinate" "$PKM" vsi-map --machine "$DEMO" --grid q=0:1:3 --grid a=-1:1:3 --pose z=320 --wrench 0,0,1,0,0,0 --out "$TMP/m3"
+expect_exit 2 "did you mean --grid a=-1:1:3?" "$PKM" vsi-map --machine "$DEMO" --grid a:-1:1:3 --grid b=-1:1:3 --pose z=320 --wrench 0,0,1,0,0,0 --out "$TMP/m3"
 expect_absent "$TMP/m3"
 expect_exit 2 'give two (a map) or three (a volume)' "$PKM" vsi-map --machine "$DEMO" --grid a=-1:1:3 --pose z=320,b=0 --wrench 0,0,1,0,0,0 --out "$TMP/m4"
 expect_absent "$TMP/m4"
