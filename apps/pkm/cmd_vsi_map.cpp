@@ -1,5 +1,5 @@
 // pkm vsi-map: maps of the virtual-work stiffness index over two task coordinates of any
-// machine, the others fixed (the 2-UPR-PRU's --beta/--gamma/--z heights keep working).
+// machine, the others fixed (the 2-UPR-PRU's --beta/--gamma/--z heights keep working: upr_pru_aliases).
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -15,6 +15,7 @@
 #include "pkm/core/interrupt.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/io/grid.hpp"
+#include "upr_pru_aliases.hpp"
 #include "vsi_maps.hpp"
 
 namespace pkm::cli {
@@ -23,17 +24,87 @@ namespace {
 struct Options {
   MachineArgs machine;
   std::vector<std::string> grid;
-  std::string z_list, beta, gamma, wrench, out, format = "csv";
+  UprPruMapFlags upr_pru;  // the 2-UPR-PRU's older grid flags (upr_pru_aliases)
+  std::string wrench, out, format = "csv";
   bool no_figures = false;
   bool force = false;
 };
 
-// long-function: a command's steps in the order they run (the grid flags or the 2-UPR-PRU's older
-// ones turned into one request, budget, maps, summary); left whole in issue 15, whose items 2-3
-// change its flags.
+/// The grid of `req` from --grid given twice (a map) or three times (a volume, the first the
+/// slowest axis); `free` gets the gridded coordinates' names.
+void grid_request(const mechanism::Machine& m, const std::vector<std::string>& grid, bool strict, VsiMapRequest& req,
+                  std::vector<std::string>& free) {
+  if (grid.size() != 2 && grid.size() != 3)
+    throw InvalidInput(fmt::format("--grid: give two (a map) or three (a volume), e.g. --grid {}=FROM:TO:N --grid "
+                                   "{}=FROM:TO:N (got {})",
+                                   m.task.empty() ? "a" : m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b",
+                                   grid.size()));
+  std::vector<std::pair<int, std::vector<double>>> g;
+  for (const auto& text : grid) {
+    g.push_back(parse_grid(m, text, strict));
+    for (std::size_t k = 0; k + 1 < g.size(); ++k)
+      if (g[k].first == g.back().first)
+        throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(g.back().first)].name));
+    free.push_back(m.task[static_cast<std::size_t>(g.back().first)].name);
+  }
+  // a volume: the first --grid is the slowest axis (one map of the other two per value)
+  const std::size_t f = g.size() == 3 ? 1 : 0;
+  if (g.size() == 3) {
+    req.volume = true;
+    req.layer = g[0].first;
+    req.layer_values = std::move(g[0].second);
+  }
+  req.outer = g[f].first;
+  req.inner = g[f + 1].first;
+  req.outer_values = std::move(g[f].second);
+  req.inner_values = std::move(g[f + 1].second);
+}
+
+/// The summary of a volume (every layer's map together).
+void print_volume_summary(const machines::Resolved& r, const std::string& wrench, const VsiMapRequest& req,
+                          const std::vector<VsiMapSummary>& summaries) {
+  const auto& m = r.machine;
+  const auto& X = m.task[static_cast<std::size_t>(req.outer)];
+  const auto& Y = m.task[static_cast<std::size_t>(req.inner)];
+  const auto& Z = m.task[static_cast<std::size_t>(req.layer)];
+  VsiMapSummary all;
+  all.vsi_min = INFINITY;
+  all.vsi_max = -INFINITY;
+  double z_at_max = 0;
+  for (const auto& s : summaries) {
+    all.ok += s.ok;
+    all.unreachable += s.unreachable;
+    all.singular += s.singular;
+    all.ill_conditioned += s.ill_conditioned;
+    all.limit += s.limit;
+    if (s.ok == 0) continue;
+    all.vsi_min = std::min(all.vsi_min, s.vsi_min);
+    if (s.vsi_max > all.vsi_max) {
+      all.vsi_max = s.vsi_max;
+      all.outer_at_max = s.outer_at_max;
+      all.inner_at_max = s.inner_at_max;
+      z_at_max = s.layer;
+    }
+  }
+  fmt::print("VSI volume (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}, {}), {} x {} x {} poses:\n",
+             m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", wrench, Z.name, X.name, Y.name,
+             req.layer_values.size(), req.outer_values.size(), req.inner_values.size());
+  if (all.ok == 0)
+    fmt::print("  no ok pose: {} unreachable, {} singular, {} ill-conditioned, {} limit (of {})\n", all.unreachable,
+               all.singular, all.ill_conditioned, all.limit, all.total());
+  else
+    fmt::print("  VSI min {}, max {} at {},{},{} = {:.4g},{:.4g},{:.4g}; ok {:.1f} %, {} unreachable, {} singular, {} "
+               "ill-conditioned, {} limit\n",
+               fmt_num(all.vsi_min), fmt_num(all.vsi_max), Z.name, X.name, Y.name, z_at_max, all.outer_at_max,
+               all.inner_at_max, 100.0 * static_cast<double>(all.ok) / static_cast<double>(all.total()),
+               all.unreachable, all.singular, all.ill_conditioned, all.limit);
+}
+
+/// The command's steps in order: the grid (--grid, or the 2-UPR-PRU's older flags) as one
+/// request, the budget, the maps, the summary.
 void run(const Options& o) {
   require_folder_name(o.out);
-  const bool legacy = !o.z_list.empty() || !o.beta.empty() || !o.gamma.empty();
+  const bool legacy = o.upr_pru.given();
   if (legacy && !o.grid.empty()) throw InvalidInput("give either --grid (twice) or the 2-UPR-PRU's --beta/--gamma/--z, not both");
   MachineArgs margs = o.machine;
   const auto r = resolve_machine(margs);
@@ -44,56 +115,9 @@ void run(const Options& o) {
   req.figures = !o.no_figures;
   std::vector<std::string> free;
   if (legacy) {
-    if (o.z_list.empty() || o.beta.empty() || o.gamma.empty())
-      throw InvalidInput("the 2-UPR-PRU form needs --beta FROM:TO:N, --gamma FROM:TO:N and --z heights");
-    for (const char* n : {"beta", "gamma", "z"})
-      if (m.task_index(n) < 0)
-        throw InvalidInput(fmt::format("--beta/--gamma/--z: {} has no task coordinate '{}'; use --grid and --pose", m.name, n));
-    req.outer = m.task_index("beta");
-    req.inner = m.task_index("gamma");
-    req.layer = m.task_index("z");
-    for (double b : parse_range("--beta", o.beta)) {
-      if (!(std::abs(b) < 90)) throw InvalidInput(fmt::format("--beta: angles must be inside (-90, 90) deg, got {}", b));
-      req.outer_values.push_back(b * units::deg);
-    }
-    for (double x : parse_range("--gamma", o.gamma)) {
-      if (!(std::abs(x) < 90)) throw InvalidInput(fmt::format("--gamma: angles must be inside (-90, 90) deg, got {}", x));
-      req.inner_values.push_back(x * units::deg);
-    }
-    if (req.outer_values.size() < 2 || req.inner_values.size() < 2)
-      throw InvalidInput("--beta and --gamma need N >= 2 (a map needs at least 2 x 2 poses)");
-    std::set<double> seen;
-    for (double z : parse_list("--z", o.z_list)) {
-      if (!(z > 0)) throw InvalidInput(fmt::format("--z: heights must be positive (o below the base, z down), got {}", z));
-      if (!seen.insert(z).second) throw InvalidInput(fmt::format("--z: height {} is given twice", z));
-      req.layer_values.push_back(z);
-    }
-    free = {"beta", "gamma", "z"};
+    upr_pru_map_grid(m, o.upr_pru, req, free);
   } else {
-    if (o.grid.size() != 2 && o.grid.size() != 3)
-      throw InvalidInput(fmt::format("--grid: give two (a map) or three (a volume), e.g. --grid {}=FROM:TO:N --grid "
-                                     "{}=FROM:TO:N (got {})",
-                                     m.task.empty() ? "a" : m.task[0].name, m.task.size() > 1 ? m.task[1].name : "b",
-                                     o.grid.size()));
-    std::vector<std::pair<int, std::vector<double>>> g;
-    for (const auto& text : o.grid) {
-      g.push_back(parse_grid(m, text, margs.strict_ranges));
-      for (std::size_t k = 0; k + 1 < g.size(); ++k)
-        if (g[k].first == g.back().first)
-          throw InvalidInput(fmt::format("--grid: '{}' is given twice", m.task[static_cast<std::size_t>(g.back().first)].name));
-      free.push_back(m.task[static_cast<std::size_t>(g.back().first)].name);
-    }
-    // a volume: the first --grid is the slowest axis (one map of the other two per value)
-    const std::size_t f = g.size() == 3 ? 1 : 0;
-    if (g.size() == 3) {
-      req.volume = true;
-      req.layer = g[0].first;
-      req.layer_values = std::move(g[0].second);
-    }
-    req.outer = g[f].first;
-    req.inner = g[f + 1].first;
-    req.outer_values = std::move(g[f].second);
-    req.inner_values = std::move(g[f + 1].second);
+    grid_request(m, o.grid, margs.strict_ranges, req, free);
   }
   req.formats = io::parse_formats(o.format);
   req.task = task_values(m, margs, free);
@@ -127,58 +151,27 @@ void run(const Options& o) {
   const auto& X = m.task[static_cast<std::size_t>(req.outer)];
   const auto& Y = m.task[static_cast<std::size_t>(req.inner)];
   if (req.volume) {
-    const auto& Z = m.task[static_cast<std::size_t>(req.layer)];
-    VsiMapSummary all;
-    all.vsi_min = INFINITY;
-    all.vsi_max = -INFINITY;
-    double z_at_max = 0;
-    for (const auto& s : summaries) {
-      all.ok += s.ok;
-      all.unreachable += s.unreachable;
-      all.singular += s.singular;
-      all.ill_conditioned += s.ill_conditioned;
-      all.limit += s.limit;
-      if (s.ok == 0) continue;
-      all.vsi_min = std::min(all.vsi_min, s.vsi_min);
-      if (s.vsi_max > all.vsi_max) {
-        all.vsi_max = s.vsi_max;
-        all.outer_at_max = s.outer_at_max;
-        all.inner_at_max = s.inner_at_max;
-        z_at_max = s.layer;
-      }
-    }
-    fmt::print("VSI volume (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}, {}), {} x {} x {} poses:\n",
-               m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, Z.name, X.name, Y.name,
-               req.layer_values.size(), req.outer_values.size(), req.inner_values.size());
-    if (all.ok == 0)
-      fmt::print("  no ok pose: {} unreachable, {} singular, {} ill-conditioned, {} limit (of {})\n", all.unreachable,
-                 all.singular, all.ill_conditioned, all.limit, all.total());
-    else
-      fmt::print("  VSI min {}, max {} at {},{},{} = {:.4g},{:.4g},{:.4g}; ok {:.1f} %, {} unreachable, {} singular, {} "
-                 "ill-conditioned, {} limit\n",
-                 fmt_num(all.vsi_min), fmt_num(all.vsi_max), Z.name, X.name, Y.name, z_at_max, all.outer_at_max,
-                 all.inner_at_max, 100.0 * static_cast<double>(all.ok) / static_cast<double>(all.total()),
-                 all.unreachable, all.singular, all.ill_conditioned, all.limit);
+    print_volume_summary(r, o.wrench, req, summaries);
   } else {
-  fmt::print("VSI maps (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}), {} x {} poses per map:\n",
-             m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, X.name, Y.name,
-             req.outer_values.size(), req.inner_values.size());
-  fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6} {:>12} {:>9} {:>15} {:>6}\n", "map", "VSI min", "VSI max",
-             fmt::format("max at {},{}", X.name, Y.name), "ok %", "unreachable", "singular", "ill-conditioned", "limit");
-  for (const auto& s : summaries) {
-    const std::string label = !s.csv.empty() ? s.csv
-                              : req.layer >= 0 ? fmt::format("{}={}", m.task[static_cast<std::size_t>(req.layer)].name, z_label(s.layer))
-                                               : std::string("vsi");
-    if (s.ok == 0) {  // no NaN: say what the poses were instead
-      fmt::print("  {:<16} no ok pose: {} unreachable, {} singular, {} ill-conditioned, {} limit (of {})\n", label,
-                 s.unreachable, s.singular, s.ill_conditioned, s.limit, s.total());
-      continue;
+    fmt::print("VSI maps (1/(N*mm)) of {} ({}{}) for W = [{}] (N, N*mm) at o over ({}, {}), {} x {} poses per map:\n",
+               m.name, r.origin, r.accelerator ? ", dedicated kernel" : "", o.wrench, X.name, Y.name,
+               req.outer_values.size(), req.inner_values.size());
+    fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6} {:>12} {:>9} {:>15} {:>6}\n", "map", "VSI min", "VSI max",
+               fmt::format("max at {},{}", X.name, Y.name), "ok %", "unreachable", "singular", "ill-conditioned", "limit");
+    for (const auto& s : summaries) {
+      const std::string label = !s.csv.empty() ? s.csv
+                                : req.layer >= 0 ? fmt::format("{}={}", m.task[static_cast<std::size_t>(req.layer)].name, z_label(s.layer))
+                                                 : std::string("vsi");
+      if (s.ok == 0) {  // no NaN: say what the poses were instead
+        fmt::print("  {:<16} no ok pose: {} unreachable, {} singular, {} ill-conditioned, {} limit (of {})\n", label,
+                   s.unreachable, s.singular, s.ill_conditioned, s.limit, s.total());
+        continue;
+      }
+      fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6.1f} {:>12} {:>9} {:>15} {:>6}\n", label, fmt_num(s.vsi_min),
+                 fmt_num(s.vsi_max), fmt::format("{:.4g},{:.4g}", s.outer_at_max, s.inner_at_max),
+                 100.0 * static_cast<double>(s.ok) / static_cast<double>(s.total()), s.unreachable, s.singular,
+                 s.ill_conditioned, s.limit);
     }
-    fmt::print("  {:<16} {:>12} {:>12} {:>18} {:>6.1f} {:>12} {:>9} {:>15} {:>6}\n", label, fmt_num(s.vsi_min),
-               fmt_num(s.vsi_max), fmt::format("{:.4g},{:.4g}", s.outer_at_max, s.inner_at_max),
-               100.0 * static_cast<double>(s.ok) / static_cast<double>(s.total()), s.unreachable, s.singular,
-               s.ill_conditioned, s.limit);
-  }
   }
   fmt::print("VSI min/max over the ok poses; ill-conditioned poses keep their VSI in the CSV, flagged by their status\n");
   fmt::print("wrote {} in {:.3f} s ({:.3g} poses/s end to end)\n", o.out, secs, poses / secs);
@@ -195,9 +188,7 @@ const Command reg([](CLI::App& app) {
   sub->add_option("--pose", opt->machine.pose, "the other task coordinates: name=value,... (mm and deg)");
   sub->add_flag("--strict-ranges", opt->machine.strict_ranges,
                 "a --pose value or grid end outside the machine file's ranges is an error (exit 3), not a warning");
-  sub->add_option("--z", opt->z_list, "2-UPR-PRU form: heights z_o, mm, comma-separated (one map each)");
-  sub->add_option("--beta", opt->beta, "2-UPR-PRU form: beta grid FROM:TO:N, deg");
-  sub->add_option("--gamma", opt->gamma, "2-UPR-PRU form: gamma grid FROM:TO:N, deg");
+  add_upr_pru_map_flags(sub, opt->upr_pru);
   sub->add_option("--wrench", opt->wrench, "Fx,Fy,Fz,Mx,My,Mz at o: N and N*mm")->required();
   sub->add_option("--out", opt->out, "output folder")->required();
   sub->add_flag("--no-figures", opt->no_figures, "no PNG figures (the data files only)");
