@@ -120,7 +120,7 @@ class Machine:
         wrench: Wrench | None = None,
         strict_ranges: bool = False,
     ) -> dict[str, Any]:
-        """axes, one 1-D array per axis name, vsi (rows, cols), status (uint8)."""
+        """axes, one 1-D array per axis name, vsi (rows, cols) or, with three grid names, (layers, rows, cols), status (uint8)."""
     def inverse_dynamics(self, states: Any) -> dict[str, npt.NDArray[np.float64]]:
         """The columns of `pkm inverse-dynamics`'s CSV."""
     def mass_matrix(self, pose: Pose, strict_ranges: bool = False) -> npt.NDArray[np.float64]:

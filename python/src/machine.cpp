@@ -477,17 +477,23 @@ std::vector<double> grid_axis(const mechanism::Machine& m, std::size_t i, py::ha
   return v;
 }
 
+/// A map (two grid coordinates) or a volume (three: the first the slowest axis, one map of the
+/// other two per value, as `pkm vsi-map` with --grid three times).
 py::dict vsi_map(const MachinePtr& h, py::handle grid, py::handle pose, py::handle wrench, bool strict) {
   const auto& m = h->r.machine;
   if (grid.is_none() || (!PyDict_Check(grid.ptr()) && !py::hasattr(grid, "keys")))
-    throw InvalidInput(fmt::format("grid: expected a dict of two task coordinates -> (from, to, n), got {}",
+    throw InvalidInput(fmt::format("grid: expected a dict of two (a map) or three (a volume) task coordinates -> "
+                                   "(from, to, n), got {}",
                                    grid.is_none() ? std::string("None") : type_name(grid)));
   const auto g = py::dict(py::reinterpret_borrow<py::object>(grid));
-  if (g.size() != 2)
-    throw InvalidInput(fmt::format("grid: give two task coordinates (the map's axes, the first the rows), got {}", g.size()));
-  workspace::VsiMapRequest req;
+  if (g.size() != 2 && g.size() != 3)
+    throw InvalidInput(fmt::format("grid: give two task coordinates (a map, the first the rows) or three (a volume, "
+                                   "the first the slowest axis), got {}",
+                                   g.size()));
+  const bool volume = g.size() == 3;
   std::vector<std::string> names;
-  int axis = 0;
+  std::vector<int> index;
+  std::vector<std::vector<double>> values;
   for (auto item : g) {
     if (!PyUnicode_Check(item.first.ptr())) throw InvalidInput("grid: the keys are task coordinate names");
     const std::string name = item.first.cast<std::string>();
@@ -498,35 +504,55 @@ py::dict vsi_map(const MachinePtr& h, py::handle grid, py::handle pose, py::hand
       throw InvalidInput(fmt::format("grid: '{}' is not a task coordinate of {} (task coordinates: {})", name, m.name,
                                      fmt::join(all, ", ")));
     }
-    auto v = grid_axis(m, static_cast<std::size_t>(i), item.second, strict);
-    (axis == 0 ? req.outer : req.inner) = i;
-    (axis == 0 ? req.outer_values : req.inner_values) = std::move(v);
+    values.push_back(grid_axis(m, static_cast<std::size_t>(i), item.second, strict));
+    index.push_back(i);
     names.push_back(name);
-    ++axis;
   }
-  if (static_cast<double>(req.outer_values.size()) * static_cast<double>(req.inner_values.size()) > 1e8)
-    throw InvalidInput(fmt::format("grid: {} x {} poses is more than the 1e8 one call computes; split the map",
-                                   req.outer_values.size(), req.inner_values.size()));
+  double poses = 1;
+  for (const auto& v : values) poses *= static_cast<double>(v.size());
+  if (poses > 1e8) {
+    std::vector<std::size_t> n;
+    for (const auto& v : values) n.push_back(v.size());
+    throw InvalidInput(fmt::format("grid: {} poses is more than the 1e8 one call computes; split the map",
+                                   fmt::join(n, " x ")));
+  }
+  const std::size_t f = volume ? 1 : 0;  // the first of the map's two axes
+  workspace::VsiMapRequest req;
+  req.outer = index[f];
+  req.inner = index[f + 1];
+  req.outer_values = values[f];
+  req.inner_values = values[f + 1];
   req.task = task_values(m, pose, "pose", names, strict);
   req.W_o = to_wrench(wrench, "wrench");
-  workspace::Map2D map;
+  const std::vector<double> layers = volume ? values[0] : std::vector<double>{0.0};
+  const auto nl = static_cast<py::ssize_t>(layers.size());
+  const auto no = static_cast<py::ssize_t>(req.outer_values.size()), ni = static_cast<py::ssize_t>(req.inner_values.size());
+  std::vector<double> vsi;
+  std::vector<std::uint8_t> status;
+  vsi.reserve(static_cast<std::size_t>(nl * no * ni));
+  status.reserve(vsi.capacity());
   {
     py::gil_scoped_release release;
-    map = workspace::vsi_map(m, req, {}, h->r.accelerator.get());
+    for (double layer : layers) {  // one map a layer, as the CLI's volume (each from home)
+      if (volume) req.task[static_cast<std::size_t>(index[0])] = layer;
+      const workspace::Map2D map = workspace::vsi_map(m, req, {}, h->r.accelerator.get());
+      vsi.insert(vsi.end(), map.value.begin(), map.value.end());
+      for (auto c : map.status) status.push_back(static_cast<std::uint8_t>(c));
+    }
   }
-  const auto no = static_cast<py::ssize_t>(map.outer.size()), ni = static_cast<py::ssize_t>(map.inner.size());
-  py::array_t<std::uint8_t> st({no, ni});
-  for (std::size_t q = 0; q < map.status.size(); ++q) st.mutable_data()[q] = static_cast<std::uint8_t>(map.status[q]);
   auto file_units = [&](std::vector<double> v, int i) {
     // as the CLI's axis files (<axis>.npy): file units to 15 significant digits (no 29.999999999999996 deg)
     for (double& x : v) x = round_significant(x / task_scale(m, static_cast<std::size_t>(i)));
     return to_array(v.data(), {static_cast<py::ssize_t>(v.size())});
   };
+  std::vector<py::ssize_t> shape = {no, ni};
+  if (volume) shape.insert(shape.begin(), nl);
+  py::array_t<std::uint8_t> st(shape);
+  std::copy(status.begin(), status.end(), st.mutable_data());
   py::dict out;
-  out["axes"] = py::make_tuple(names[0], names[1]);
-  out[py::str(names[0])] = file_units(map.outer, req.outer);
-  out[py::str(names[1])] = file_units(map.inner, req.inner);
-  out["vsi"] = to_array(map.value.data(), {no, ni});
+  out["axes"] = volume ? py::make_tuple(names[0], names[1], names[2]) : py::make_tuple(names[0], names[1]);
+  for (std::size_t k = 0; k < names.size(); ++k) out[py::str(names[k])] = file_units(values[k], index[k]);
+  out["vsi"] = to_array(vsi.data(), shape);
   out["status"] = st;
   return out;
 }
@@ -951,10 +977,12 @@ path, equal to ~1e-12).)")
           py::arg("grid"), py::arg("pose") = py::none(), py::arg("wrench") = py::none(), py::arg("strict_ranges") = false,
           R"(The VSI map of `pkm vsi-map`, on all cores with the GIL released. `grid`: a dict of two task
 coordinates -> (from, to, n) in mm/deg, or n, or None (the file's range, 41 points); the first
-is the rows. `pose`: the other task coordinates (dict; missing ones at home). `wrench` at o
-(N, N*mm). Returns a dict: axes (the two names), one 1-D array per name (mm/deg), vsi (rows,
-cols) in 1/(N*mm) with NaN where the status is neither ok nor ill-conditioned, status (uint8,
-as stiffness_batch).)")
+is the rows. Three coordinates make a volume (as --grid three times): the first is the slowest
+axis, one map of the other two per value. `pose`: the other task coordinates (dict; missing
+ones at home). `wrench` at o (N, N*mm). Returns a dict: axes (the names), one 1-D array per name
+(mm/deg), vsi (rows, cols; or layers, rows, cols) in 1/(N*mm) with NaN where the status is
+neither ok nor ill-conditioned, status (uint8, as stiffness_batch), the shapes of vsi.npy and
+status.npy.)")
       .def(
           "inverse_dynamics",
           [](const std::shared_ptr<MachineHandle>& h, py::handle states) { return inverse_dynamics(h, states); },

@@ -80,6 +80,8 @@ def test_batch_dict_and_warm_start():
         ("3-prs", {"a": (-30, 30, 13), "b": (-30, 30, 11)}, {"z": 790}),
         ("2upr-pru", {"beta": (-40, 40, 9), "gamma": (-40, 40, 12)}, {"z": 400}),  # the dedicated kernel
         ("tricept", {"x": 9, "y": None}, {"z": 1050.0}),  # over the file's ranges
+        ("3-prs", {"z": (760, 820, 3), "a": (-20, 20, 5), "b": (-20, 20, 4)}, None),  # a volume
+        ("2upr-pru", {"z": (380, 420, 2), "beta": (-30, 30, 5), "gamma": (-30, 30, 7)}, None),  # kernel, volume
     ],
 )
 def test_vsi_map_equals_cli_npy(name, grid, pose, tmp_path):
@@ -101,7 +103,7 @@ def test_vsi_map_equals_cli_npy(name, grid, pose, tmp_path):
     status = np.load(tmp_path / "map" / "status.npy")
     names = list(grid)
     assert r["axes"] == tuple(names)
-    assert r["vsi"].shape == vsi.shape == (len(r[names[0]]), len(r[names[1]]))
+    assert r["vsi"].shape == vsi.shape == r["status"].shape == tuple(len(r[n]) for n in names)
     assert np.array_equal(r["vsi"], vsi, equal_nan=True)
     assert np.array_equal(r["status"], status)
     for n in names:
