@@ -52,23 +52,6 @@ bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
   return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
 }
 
-/// The compliance C += Wl^T G Wl of one segment for the wrench basis W (6 x 6, its columns
-/// beyond the basis zero: fixed-size products), Wl the basis moved to p0 in the local frame F
-/// (beam::segment_compliance(), the same sums).
-void add_segment(const Vec3& p0, const Mat3& F, const beam::Cantilever& G, const Mat6& W, Mat6& C) {
-  Mat6 Wl;
-  Eigen::Matrix<double, 3, 6> M0 = W.bottomRows<3>();
-  for (int j = 0; j < 6; ++j) M0.col(j) -= p0.cross(W.col(j).head<3>());
-  Wl.topRows<3>().noalias() = F.transpose() * W.topRows<3>();
-  Wl.bottomRows<3>().noalias() = F.transpose() * M0;
-  Mat6 GW = G.diag.asDiagonal() * Wl;
-  GW.row(1) += G.c13 * Wl.row(3);
-  GW.row(3) += G.c13 * Wl.row(1);
-  GW.row(0) += G.c04 * Wl.row(4);
-  GW.row(4) += G.c04 * Wl.row(0);
-  C.noalias() += Wl.transpose() * GW;
-}
-
 /// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular).
 PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
                     const Mat3* link_R, const Vec6* segment_H,
@@ -89,7 +72,8 @@ PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, c
     // the section's y turned with its link; any normal for an axisymmetric section
     b.x_hint = sg.oriented() ? (sg.from.joint >= 0 ? Vec3(link_R[sg.from.joint] * sg.y) : Vec3(R_platform * sg.y))
                              : Vec3((b.p1 - b.p0).unitOrthogonal());
-    add_segment(b.p0, b.local_frame(), beam::cantilever_compliance(len, segment_H[s]), W, C);
+    // (W fixed-size 6 x 6: beam::segment_compliance() unrolls; its extra columns are zero)
+    C.noalias() += beam::segment_compliance(b.p0, b.local_frame(), beam::cantilever_compliance(len, segment_H[s]), W);
   }
   const bool spring = L.actuated >= 0 && L.joints[static_cast<std::size_t>(L.actuated)].stiffness > 0;
   if (spring) {

@@ -136,9 +136,15 @@ inline Vec6 unscaled_wrench(const Vec6& Ws_c, const Vec3& c, double L) {
 /// applied (for the actuation wrench's unit work): for a slide the power of two in (L/2, L], so
 /// that the scaling is exact and the QR of the wrench basis rounds as without it (the results of
 /// every machine that was solved before are the same to the last bit), else 1.
-inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L, double& k) {
-  k = T_O.tail<3>().isZero(0.0) ? std::ldexp(1.0, std::ilogb(L)) : 1.0;
+/// The slide factor of rank_column() for the machine length L: the power of two in (L/2, L].
+inline double slide_factor(double L) { return std::ldexp(1.0, std::ilogb(L)); }
+/// rank_column() with its slide factor computed once by the caller (slide_factor(L)).
+inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L, double slide, double& k) {
+  k = T_O.tail<3>().isZero(0.0) ? slide : 1.0;
   return k == 1.0 ? scaled_twist(T_O, c, L) : Vec6(scaled_twist(T_O, c, L) * k);
+}
+inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L, double& k) {
+  return rank_column(T_O, c, L, slide_factor(L), k);
 }
 inline Vec6 rank_column(const Vec6& T_O, const Vec3& c, double L) {
   double k;

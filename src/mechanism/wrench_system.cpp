@@ -81,20 +81,12 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
 template <int n>
 bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
                      const Vec3& c, double L, WrenchBasis& s) {
-  // (n fixed: the loops unroll; rank_column() inlined, its slide factor computed once)
+  // (n fixed: the loops unroll; the slide factor of rank_column() once a limb)
   using Cols = Eigen::Matrix<double, 6, n>;
   Cols M;
-  const double slide = std::ldexp(1.0, std::ilogb(L)), inv_L = 1.0 / L;
+  const double slide = slide_factor(L);
   double k_act = 1;  // rank_column()'s factor on the actuated twist
-  const auto column = [&](int q, double& k) {
-    const auto t = T.col(q);
-    const Vec3 w = t.template tail<3>();
-    Vec6 col;
-    col << (t.template head<3>() + w.cross(c)) * inv_L, w;
-    k = w.isZero(0.0) ? slide : 1.0;
-    if (k != 1.0) col *= k;
-    return col;
-  };
+  const auto column = [&](int q, double& k) { return rank_column(T.col(q), c, L, slide, k); };
   double k;
   for (int q = 0, r = 0; q < n; ++q)
     if (q != actuated_col) M.col(r++) = column(q, k);
