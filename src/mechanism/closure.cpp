@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <fmt/format.h>
 
 #include "pkm/core/units.hpp"
@@ -122,6 +123,87 @@ void backward(const Mat& L, double* x) {
   }
 }
 
+/// Limb i's columns of the least-squares step below, with its freedom count K fixed at compile
+/// time (1..6: the loops unroll on fixed-size blocks) or Eigen::Dynamic (any count): scales its
+/// columns of Jt to unit norm, factors its diagonal block of the normal matrix (Lb[i]), writes
+/// L^-1 of its gradient into g and of its coupling with the free coordinates into Xb[i], and
+/// takes that coupling off the Schur complement S and its gradient.
+template <int K>
+bool eliminate_limb(Work& w, std::size_t i, double mu) {
+  const Eigen::Index nf = w.n_free, c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
+  auto J = w.Jt.middleCols<K>(c0, k);
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const double c = J.col(a).norm();
+    const double sc = c > 0 ? c : 1.0;
+    w.colscale(nf + c0 + a) = sc;
+    J.col(a) *= 1.0 / sc;
+  }
+  const Vec6 e = w.e.segment<6>(static_cast<Eigen::Index>(6 * i));
+  Eigen::Map<Eigen::Matrix<double, K, K>> Lm(w.Lb[i].data(), k, k);
+  double* z = w.g.data() + nf + c0;
+  for (Eigen::Index b = 0; b < k; ++b) {
+    const Vec6 Jb = J.col(b);
+    for (Eigen::Index a = b; a < k; ++a) Lm(a, b) = J.col(a).dot(Jb);
+    Lm(b, b) += mu;
+    z[b] = -Jb.dot(e);
+  }
+  if (!cholesky_lower(Lm)) return false;
+  forward(Lm, z);
+  if (nf == 0) return true;
+  Eigen::Map<Eigen::Matrix<double, K, Eigen::Dynamic>> X(w.Xb[i].data(), k, nf);
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const Vec6 Ff = w.F.col(f);
+    for (Eigen::Index a = 0; a < k; ++a) X(a, f) = J.col(a).dot(Ff);
+    forward(Lm, X.col(f).data());
+  }
+  for (Eigen::Index b = 0; b < nf; ++b) {
+    for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) -= X.col(a).dot(X.col(b));
+    double s = 0;
+    for (Eigen::Index a = 0; a < k; ++a) s += X(a, b) * z[a];
+    w.g(b) -= s;
+  }
+  return true;
+}
+
+/// Limb i's back substitution once the free coordinates are solved (in g's head).
+template <int K>
+void back_limb(Work& w, std::size_t i) {
+  const Eigen::Index nf = w.n_free, c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
+  double* z = w.g.data() + nf + c0;
+  if (nf > 0) {
+    const Eigen::Map<const Eigen::Matrix<double, K, Eigen::Dynamic>> X(w.Xb[i].data(), k, nf);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      double s = 0;
+      for (Eigen::Index f = 0; f < nf; ++f) s += X(a, f) * w.g(f);
+      z[a] -= s;
+    }
+  }
+  const Eigen::Map<const Eigen::Matrix<double, K, K>> Lm(w.Lb[i].data(), k, k);
+  backward(Lm, z);
+}
+
+/// Runs Body<K>::run(args...) with K the limb's freedom count when it is 1..6, else Eigen::Dynamic.
+template <template <int> class Body, typename... Args>
+auto by_freedoms(int k, Args&&... args) {
+  switch (k) {
+    case 1: return Body<1>::run(std::forward<Args>(args)...);
+    case 2: return Body<2>::run(std::forward<Args>(args)...);
+    case 3: return Body<3>::run(std::forward<Args>(args)...);
+    case 4: return Body<4>::run(std::forward<Args>(args)...);
+    case 5: return Body<5>::run(std::forward<Args>(args)...);
+    case 6: return Body<6>::run(std::forward<Args>(args)...);
+    default: return Body<Eigen::Dynamic>::run(std::forward<Args>(args)...);
+  }
+}
+template <int K>
+struct Eliminate {
+  static bool run(Work& w, std::size_t i, double mu) { return eliminate_limb<K>(w, i, mu); }
+};
+template <int K>
+struct Back {
+  static void run(Work& w, std::size_t i) { back_limb<K>(w, i); }
+};
+
 /// Least-squares step J dx = -e: (Js^T Js + mu I) y = -Js^T e, Js = J D^-1, dx = D^-1 y.
 /// J is block-sparse: the columns of limb i's freedoms are zero outside its six rows (Jt), so
 /// the normal matrix is block diagonal but for the free coordinates, which every limb shares
@@ -134,14 +216,6 @@ bool solve_step(Work& w) {
     const double c = std::sqrt(nl * w.F.col(k).squaredNorm());
     w.colscale(k) = c > 0 ? c : 1.0;
   }
-  // Js: the limbs' columns of J scaled to unit norm (in place of Jt, which linearise() rewrites)
-  for (std::size_t i = 0; i < w.limbs.size(); ++i)
-    for (int k = 0; k < w.limbs[i].freedoms; ++k) {
-      const Eigen::Index col = w.limbs[i].offset + k;
-      const double c = w.Jt.col(col).norm();
-      w.colscale(nf + col) = c > 0 ? c : 1.0;
-      w.Jt.col(col) *= 1.0 / w.colscale(nf + col);
-    }
   for (Eigen::Index k = 0; k < nf; ++k) w.F.col(k) *= 1.0 / w.colscale(k);
   constexpr double mu = 1e-13;
   Vec6 e_sum = Vec6::Zero();
@@ -151,49 +225,14 @@ bool solve_step(Work& w) {
     w.S(b, b) += mu;
     w.g(b) = -w.F.col(b).dot(e_sum);
   }
-  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
-    const auto r = static_cast<Eigen::Index>(6 * i);
-    const Eigen::Index c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
-    auto& Lm = w.Lb[i];
-    for (Eigen::Index b = 0; b < k; ++b) {
-      const auto Jb = w.Jt.col(c0 + b);
-      for (Eigen::Index a = b; a < k; ++a) Lm(a, b) = w.Jt.col(c0 + a).dot(Jb);
-      Lm(b, b) += mu;
-      w.g(nf + c0 + b) = -Jb.dot(w.e.segment<6>(r));
-    }
-    if (!cholesky_lower(Lm)) return false;
-    double* z = w.g.data() + nf + c0;
-    forward(Lm, z);
-    if (nf == 0) continue;
-    auto& X = w.Xb[i];
-    for (Eigen::Index f = 0; f < nf; ++f)
-      for (Eigen::Index a = 0; a < k; ++a) X(a, f) = w.Jt.col(c0 + a).dot(w.F.col(f));
-    for (Eigen::Index f = 0; f < nf; ++f) forward(Lm, X.col(f).data());
-    for (Eigen::Index b = 0; b < nf; ++b) {
-      for (Eigen::Index a = b; a < nf; ++a) w.S(a, b) -= X.col(a).dot(X.col(b));
-      double s = 0;
-      for (Eigen::Index a = 0; a < k; ++a) s += X(a, b) * z[a];
-      w.g(b) -= s;
-    }
-  }
+  for (std::size_t i = 0; i < w.limbs.size(); ++i)
+    if (!by_freedoms<Eliminate>(w.limbs[i].freedoms, w, i, mu)) return false;
   if (nf > 0) {
     if (!cholesky_lower(w.S)) return false;
     forward(w.S, w.g.data());
     backward(w.S, w.g.data());
   }
-  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
-    const Eigen::Index c0 = w.limbs[i].offset, k = w.limbs[i].freedoms;
-    double* z = w.g.data() + nf + c0;
-    if (nf > 0) {
-      const auto& X = w.Xb[i];
-      for (Eigen::Index a = 0; a < k; ++a) {
-        double s = 0;
-        for (Eigen::Index f = 0; f < nf; ++f) s += X(a, f) * w.g(f);
-        z[a] -= s;
-      }
-    }
-    backward(w.Lb[i], z);
-  }
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) by_freedoms<Back>(w.limbs[i].freedoms, w, i);
   for (Eigen::Index k = 0; k < w.n_unknown; ++k) w.dx(k) = w.g(k) / w.colscale(k);
   return w.dx.allFinite();
 }
