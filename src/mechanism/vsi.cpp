@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <utility>
 
 #include "pkm/beam/segment.hpp"
 #include "pkm/mechanism/chain.hpp"
@@ -52,16 +53,17 @@ bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
   return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
 }
 
-/// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular).
-PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
-                    const Mat3* link_R, const Vec6* segment_H,
-                    const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
-                    const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
-  const auto k = wb.W_O.cols();
-  if (k == 0) return PoseStatus::ok;
-  Mat6 W = Mat6::Zero();
-  W.leftCols(k) = wb.W_O;
-  Mat6 C = Mat6::Zero();
+/// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular). NW is the
+/// number of wrenches of its basis, fixed at compile time (the products are NW wide, not six).
+template <int NW>
+PoseStatus add_limb_n(const Limb& L, const PoseData& d, const PoseData::Work& w, const JointFrame* frames,
+                      const Mat3* link_R, const Vec6* segment_H,
+                      const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
+                      const WrenchBasis& wb, const Mat3& R_platform, Mat6& K_O) {
+  using Basis = Eigen::Matrix<double, 6, NW>;
+  using Square = Eigen::Matrix<double, NW, NW>;
+  const Basis W = wb.W_O.leftCols<NW>();
+  Square C = Square::Zero();
   for (std::size_t s = 0; s < L.segments.size(); ++s) {
     const Segment& sg = L.segments[s];
     beam::Segment b;
@@ -72,40 +74,53 @@ PoseStatus add_limb(const Limb& L, const PoseData& d, const PoseData::Work& w, c
     // the section's y turned with its link; any normal for an axisymmetric section
     b.x_hint = sg.oriented() ? (sg.from.joint >= 0 ? Vec3(link_R[sg.from.joint] * sg.y) : Vec3(R_platform * sg.y))
                              : Vec3((b.p1 - b.p0).unitOrthogonal());
-    // (W fixed-size 6 x 6: beam::segment_compliance() unrolls; its extra columns are zero)
     C.noalias() += beam::segment_compliance(b.p0, b.local_frame(), beam::cantilever_compliance(len, segment_H[s]), W);
   }
   const bool spring = L.actuated >= 0 && L.joints[static_cast<std::size_t>(L.actuated)].stiffness > 0;
   if (spring) {
-    const Vec6 a = W.transpose() * T.col(actuated_col);
+    const Eigen::Matrix<double, NW, 1> a = W.transpose() * T.col(actuated_col);
     C.noalias() += a * a.transpose() / L.joints[static_cast<std::size_t>(L.actuated)].stiffness;
   }
   if (L.segments.empty() && !spring) return PoseStatus::singular;
-  // C = L L^T on its leading k x k block (lower triangle of C, in place), every pivot positive
-  // and above singular_tolerance C(j, j)
-  double inv_pivot[6];
-  for (Eigen::Index j = 0; j < k; ++j) {
+  // C = L L^T (lower triangle of C, in place), every pivot positive and above
+  // singular_tolerance C(j, j)
+  double inv_pivot[NW];
+  for (int j = 0; j < NW; ++j) {
     const double cjj = C(j, j);
     double dj = cjj;
-    for (Eigen::Index i = 0; i < j; ++i) dj -= C(j, i) * C(j, i);
+    for (int i = 0; i < j; ++i) dj -= C(j, i) * C(j, i);
     if (!(dj > 0) || !(dj > stiffness::singular_tolerance * cjj)) return PoseStatus::singular;
     const double inv = 1.0 / std::sqrt(dj);
     inv_pivot[j] = inv;
-    for (Eigen::Index r = j + 1; r < k; ++r) {
+    for (int r = j + 1; r < NW; ++r) {
       double s = C(r, j);
-      for (Eigen::Index i = 0; i < j; ++i) s -= C(r, i) * C(j, i);
+      for (int i = 0; i < j; ++i) s -= C(r, i) * C(j, i);
       C(r, j) = s * inv;
     }
   }
-  // W C^-1 W^T = B^T B with L B = W^T (B: the first k rows)
-  Mat6 B = W.transpose();
-  for (Eigen::Index r = 0; r < k; ++r) {
-    for (Eigen::Index i = 0; i < r; ++i) B.row(r) -= C(r, i) * B.row(i);
+  // W C^-1 W^T = B^T B with L B = W^T
+  Eigen::Matrix<double, NW, 6> B = W.transpose();
+  for (int r = 0; r < NW; ++r) {
+    for (int i = 0; i < r; ++i) B.row(r) -= C(r, i) * B.row(i);
     B.row(r) *= inv_pivot[r];
   }
   for (int b = 0; b < 6; ++b)
-    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).head(k).dot(B.col(b).head(k));
+    for (int a = b; a < 6; ++a) K_O(a, b) += B.col(a).dot(B.col(b));
   return PoseStatus::ok;
+}
+
+/// add_limb_n() for the limb's number of wrenches (0: nothing to add).
+template <typename... Args>
+PoseStatus add_limb(const WrenchBasis& wb, Args&&... args) {
+  switch (wb.W_O.cols()) {
+    case 0: return PoseStatus::ok;
+    case 1: return add_limb_n<1>(std::forward<Args>(args)...);
+    case 2: return add_limb_n<2>(std::forward<Args>(args)...);
+    case 3: return add_limb_n<3>(std::forward<Args>(args)...);
+    case 4: return add_limb_n<4>(std::forward<Args>(args)...);
+    case 5: return add_limb_n<5>(std::forward<Args>(args)...);
+    default: return add_limb_n<6>(std::forward<Args>(args)...);
+  }
 }
 
 }  // namespace
@@ -121,8 +136,9 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
       const WrenchBasis& wb = w.wrenches[i];
       if (wb.rank_all != lay.rank_all || !wb.actuation_ok) return PoseStatus::singular;
       const auto jo = static_cast<std::size_t>(lay.joint_offset);
-      const PoseStatus s = add_limb(m.limbs[i], d, w, &w.frames[jo], &w.link_R[jo], w.segment_H.data() + lay.segment_offset,
-                                    w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, wb, R_platform, K_O);
+      const PoseStatus s =
+          add_limb(wb, m.limbs[i], d, w, &w.frames[jo], &w.link_R[jo], w.segment_H.data() + lay.segment_offset,
+                   w.T.middleCols(lay.offset, lay.freedoms), lay.actuated_col, wb, R_platform, K_O);
       if (s != PoseStatus::ok) return s;
     }
   } else {
@@ -131,7 +147,8 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
       limb_state(m, static_cast<int>(i), d.q[i].data(), d.p, w.L, s);
       if (s.rank_all != w.limbs[i].rank_all || !s.actuation_ok) return PoseStatus::singular;
       const PoseStatus st =
-          add_limb(m.limbs[i], d, w, s.frames.data(), s.link_R.data(), w.segment_H.data() + w.limbs[i].segment_offset, s.T, s.actuated_col, s, R_platform, K_O);
+          add_limb(s, m.limbs[i], d, w, s.frames.data(), s.link_R.data(), w.segment_H.data() + w.limbs[i].segment_offset,
+                   s.T, s.actuated_col, s, R_platform, K_O);
       if (st != PoseStatus::ok) return st;
     }
   }
