@@ -32,25 +32,32 @@ bool solved_here(const PoseData& d, const PoseData::Work& w) {
 
 /// True when the eigenvalue span of K at o, scaled as stiffness::conditioning() scales it, is
 /// certainly within half the ill-conditioned threshold, so its eigenvalues need not be computed:
-/// with Ks = Ls Ls^T, lambda_max <= tr Ks and lambda_min >= 1 / |Ls^-1|_F^2 (a bound at most 36
+/// with Ks = F F^T, lambda_max <= tr Ks and lambda_min >= 1 / |F^-1|_F^2 (a bound at most 36
 /// times the span). False when inconclusive (then the eigenvalues decide, as before).
-bool span_bound_ok(const Mat6& K_O, const Vec3& o) {
-  const Mat6 Y = spatial::twist_transport(o, Vec3::Zero());
-  const Mat6 K = Y.transpose() * K_O * Y;
-  const double tt = K.block<3, 3>(0, 0).trace(), rr = K.block<3, 3>(3, 3).trace();
-  double Lk = tt > 0 && rr > 0 ? std::sqrt(rr / tt) : 1.0;
-  if (!(Lk > 0) || !std::isfinite(Lk)) Lk = 1.0;
-  Vec6 sc;
-  sc << 1, 1, 1, 1 / Lk, 1 / Lk, 1 / Lk;
-  Mat6 Ks = sc.asDiagonal() * (0.5 * (K + K.transpose())) * sc.asDiagonal();
-  const double trace = Ks.trace();
-  if (!stiffness::cholesky_in_place(Ks)) return false;
-  Mat6 Li = Mat6::Identity();
-  stiffness::lower_solve_in_place(Ks, Li);
-  double inv2 = 0;  // |Ls^-1|_F^2 (lower triangle)
-  for (int j = 0; j < 6; ++j)
-    for (int i = j; i < 6; ++i) inv2 += Li(i, j) * Li(i, j);
-  return trace * inv2 <= 0.5 * stiffness::ill_conditioned_span;
+/// K_O = Lk Lk^T is given by its Cholesky factor (lower triangle of Lk): Ks = S Y^T K_O Y S, Y the
+/// twist transport to o and S the scaling of the rotations, has the factor F = S Y^T Lk, so
+/// |F^-1|_F^2 = |Lk^-1 Y^-T S^-1|_F^2 with Y^-T S^-1 = [I 0; [o]x l I] (no second factorisation).
+bool span_bound_ok(const Mat6& K_O, const Mat6& Lk, const Vec3& o) {
+  // the diagonal of Y^T K_O Y: its translational block is K_O's; a rotational column of Y is
+  // [[o]x e_r; e_r]
+  const Mat3 Ox = skew(o);
+  const Mat6 K = K_O.selfadjointView<Eigen::Lower>();
+  const double tt = K.block<3, 3>(0, 0).trace();
+  double rr = 0;
+  for (int r = 0; r < 3; ++r) {
+    Vec6 y;
+    y << Ox.col(r), Vec3::Unit(r);
+    rr += y.dot(K * y);
+  }
+  double l = tt > 0 && rr > 0 ? std::sqrt(rr / tt) : 1.0;
+  if (!(l > 0) || !std::isfinite(l)) l = 1.0;
+  const double trace = tt + rr / (l * l);
+  Mat6 Z = Mat6::Zero();
+  Z.block<3, 3>(0, 0).setIdentity();
+  Z.block<3, 3>(3, 0) = Ox;
+  Z.block<3, 3>(3, 3) = l * Mat3::Identity();
+  stiffness::lower_solve_in_place(Lk, Z);
+  return trace * Z.squaredNorm() <= 0.5 * stiffness::ill_conditioned_span;
 }
 
 /// K_O += W C^-1 W^T for one limb (its lower triangle); the status (ok or singular). NW is the
@@ -170,8 +177,9 @@ PoseStatus vsi(const Machine& m, PoseData& d, const Vec6& W_o, double& kappa) {
     y(i) /= Lk(i, i);
   }
   const Vec6 D_o = spatial::wrench_transport(o, Vec3::Zero()).transpose() * y;
-  const Mat6 K = K_O.selfadjointView<Eigen::Lower>();
-  return stiffness::conditioning_status(span_bound_ok(K, o) ? 1.0 : stiffness::conditioning(K, o).span, D_o, w.L);
+  const double span =
+      span_bound_ok(K_O, Lk, o) ? 1.0 : stiffness::conditioning(K_O.selfadjointView<Eigen::Lower>(), o).span;
+  return stiffness::conditioning_status(span, D_o, w.L);
 }
 
 }  // namespace pkm::mechanism
