@@ -203,6 +203,7 @@ void reset_to_home(const Machine& m, PoseData& d) {
   w->dx.setZero(w->n_unknown);
   w->colscale.setOnes(w->n_unknown);
   w->limb_residual.setZero(static_cast<Eigen::Index>(m.limbs.size()));
+  w->limb_p.assign(m.limbs.size(), Vec3::Zero());
   w->unit_scale.setOnes(w->n_unknown);
   for (int k = 0; k < w->n_free; ++k)
     if (w->free_index[static_cast<std::size_t>(k)] >= 3) w->unit_scale(k) = w->L;

@@ -23,9 +23,10 @@ namespace {
 
 using Work = PoseData::Work;
 
-/// Residual and Jacobian at the configuration (d.pose, w.theta); returns the largest residual
-/// component (mm). Also fills the current joint twists w.T, the joint frames and link rotations
-/// and the per-limb residuals.
+/// Residual and linearisation at the configuration (d.pose, w.theta); returns the largest
+/// residual component (mm). Fills the free coordinates' block F, the current joint twists w.T,
+/// the joint frames and link rotations, the limbs' ends (limb_p: jacobian_columns() turns the
+/// twists into the limbs' Jacobian columns) and the per-limb residuals.
 double linearise(const Machine& m, PoseData& d, Work& w) {
   d.p = d.pose.head<3>();
   // spatial angular velocity of the platform per unit rate of each angle (intrinsic order); the
@@ -71,14 +72,32 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
     const double ri = w.e.segment<6>(r).cwiseAbs().maxCoeff();
     w.limb_residual(static_cast<Eigen::Index>(i)) = ri;
     r_max = std::max(r_max, ri);
-    for (int k = 0; k < lay.freedoms; ++k) {
-      const Eigen::Index col = lay.offset + k;
-      const Vec6 t = w.T.col(col);
-      w.Jt.block<3, 1>(0, col) = t.head<3>() + t.tail<3>().cross(pi);
-      w.Jt.block<3, 1>(3, col) = L * t.tail<3>();
-    }
+    w.limb_p[i] = pi;
   }
   return r_max;
+}
+
+/// The limbs' columns of the closure Jacobian (Jt) from the twists and limb ends of the last
+/// linearise(): the velocity of the limb's platform point and L times the angular velocity.
+/// Separate from linearise(), whose last call at a converged configuration needs none.
+/// (Scalar arithmetic on the columns in place: copies of the twist into a Vec6 read back as
+/// 3-vectors stalled on store forwarding.)
+void jacobian_columns(Work& w) {
+  const double L = w.L;
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
+    const Vec3& pi = w.limb_p[i];
+    for (int k = 0; k < w.limbs[i].freedoms; ++k) {
+      const Eigen::Index col = w.limbs[i].offset + k;
+      const double* t = &w.T(0, col);
+      double* J = &w.Jt(0, col);
+      J[0] = t[0] + (t[4] * pi.z() - t[5] * pi.y());
+      J[1] = t[1] + (t[5] * pi.x() - t[3] * pi.z());
+      J[2] = t[2] + (t[3] * pi.y() - t[4] * pi.x());
+      J[3] = L * t[3];
+      J[4] = L * t[4];
+      J[5] = L * t[5];
+    }
+  }
 }
 
 /// In-place Cholesky of the lower triangle of an SPD matrix A = L L^T, with the reciprocals of
@@ -210,6 +229,7 @@ struct Back {
 /// (F): the limbs' blocks are factored one by one and the free coordinates solved on their Schur
 /// complement (Cholesky of the whole matrix with the free coordinates last: no fill-in).
 bool solve_step(Work& w) {
+  jacobian_columns(w);
   const Eigen::Index nf = w.n_free;
   const auto nl = static_cast<double>(w.limbs.size());
   for (Eigen::Index k = 0; k < nf; ++k) {

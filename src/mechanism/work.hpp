@@ -229,6 +229,7 @@ struct mechanism::PoseData::Work {
   Vec3 solved_p = Vec3::Zero();
   Mat3 solved_R = Mat3::Identity();
   Eigen::VectorXd limb_residual;            ///< per limb, mm
+  std::vector<Vec3> limb_p;                 ///< per limb, the platform point as it carries it (mm)
   Eigen::VectorXd unit_scale;               ///< per unknown: 1 (mm) or L (rad -> mm)
   // configurations: start of close_loops, last accepted continuation step
   Eigen::VectorXd theta_start, theta_acc;
