@@ -145,6 +145,22 @@ void limb_ranks(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>
   rank_passive = twist_rank(P);
 }
 
+namespace {
+/// The ranks of every limb's joint twists at home (d.q at home), into w's limb layouts.
+void home_ranks(const Machine& m, const PoseData& d, PoseData::Work& w) {
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    LimbLayout& lay = w.limbs[i];
+    Eigen::Matrix<double, 6, Eigen::Dynamic> T(6, lay.freedoms);
+    int c = 0;
+    walk_limb(m.limbs[i], d.q[i].data(), [&](int, const Joint& J, const Motion& G, const JointFrame& f, const double*) {
+      joint_twists(J, G, f, T.middleCols(c, freedoms(J.type)));
+      c += freedoms(J.type);
+    });
+    limb_ranks(T, lay.actuated_col, w.p_home, w.L, lay.rank_all, lay.rank_passive);
+  }
+}
+}  // namespace
+
 void reset_to_home(const Machine& m, PoseData& d) {
   require(!m.limbs.empty(), "machine " + m.name + ": no limbs");
   auto w = std::make_unique<PoseData::Work>();
@@ -225,17 +241,7 @@ void reset_to_home(const Machine& m, PoseData& d) {
   w->task_prev = w->task_start;
   w->task_prev2 = w->task_start;
 
-  // home twists and ranks
-  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
-    LimbLayout& lay = w->limbs[i];
-    Eigen::Matrix<double, 6, Eigen::Dynamic> T(6, lay.freedoms);
-    int c = 0;
-    walk_limb(m.limbs[i], d.q[i].data(), [&](int, const Joint& J, const Motion& G, const JointFrame& f, const double*) {
-      joint_twists(J, G, f, T.middleCols(c, freedoms(J.type)));
-      c += freedoms(J.type);
-    });
-    limb_ranks(T, lay.actuated_col, w->p_home, w->L, lay.rank_all, lay.rank_passive);
-  }
+  home_ranks(m, d, *w);
 
   d.status = PoseStatus::ok;
   d.message.clear();
