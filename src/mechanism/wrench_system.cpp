@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <utility>
 #include <fmt/format.h>
 
 #include "pkm/core/error.hpp"
@@ -68,6 +69,30 @@ void wrench_basis_svd(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyn
   for (Eigen::Index q = 0; q < Nc.cols(); ++q) s.W_O.col(s.n_act + q) = constraint_wrench(Nc.col(q), c, L);
 }
 
+/// Reflection k0 of wrench_basis_qr()'s Householder QR of M (6 x n, reflected in place): its
+/// vector into V.col(k0), its factor into beta[k0]; false on a zero column.
+template <int n, int k0>
+bool householder_step(Eigen::Matrix<double, 6, n>& M, Eigen::Matrix<double, 6, n>& V, double* beta) {
+  Vec6 v = M.col(k0);
+  if constexpr (k0 > 0) v.template head<k0>().setZero();
+  const double x2 = v.squaredNorm();
+  if (!(x2 > 0)) return false;
+  const double x0 = v(k0), alpha = x0 >= 0 ? -std::sqrt(x2) : std::sqrt(x2);
+  v(k0) = x0 - alpha;
+  beta[k0] = 2.0 / (x2 - x0 * x0 + v(k0) * v(k0));
+  V.col(k0) = v;
+  M.col(k0).template tail<6 - k0>().setZero();
+  M(k0, k0) = alpha;
+  for (int j = k0 + 1; j < n; ++j) M.col(j) -= (beta[k0] * v.dot(M.col(j))) * v;
+  return true;
+}
+/// Every reflection in order, stopping at a zero column.
+template <int n, int... k0>
+bool householder(Eigen::Matrix<double, 6, n>& M, Eigen::Matrix<double, 6, n>& V, double* beta,
+                 std::integer_sequence<int, k0...>) {
+  return (householder_step<n, k0>(M, V, beta) && ...);
+}
+
 /// The usual path: at most six twists, certainly independent. One Householder QR of the scaled
 /// twists, the actuated one last: M = Q R. Then Q's columns n.. are an orthonormal basis of the
 /// wrenches reciprocal to all twists (the constraint system) and with column n - 1 of the
@@ -92,22 +117,11 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
     if (q != actuated_col) M.col(r++) = column(q, k);
   if (actuated_col >= 0) M.col(n - 1) = column(actuated_col, k_act);
   // Householder reflections H_k = I - beta_k v_k v_k^T (v_k zero above row k), on whole
-  // columns (the zeros above row k leave those rows exact): fixed-size vector operations
+  // columns (the zeros above row k leave those rows exact): fixed-size vector operations, the
+  // reflection index a template argument too (a run-time one made every head/tail a memset)
   Cols V;
   double beta[n];
-  for (int k0 = 0; k0 < n; ++k0) {
-    Vec6 v = M.col(k0);
-    v.head(k0).setZero();
-    const double x2 = v.squaredNorm();
-    if (!(x2 > 0)) return false;
-    const double x0 = v(k0), alpha = x0 >= 0 ? -std::sqrt(x2) : std::sqrt(x2);
-    v(k0) = x0 - alpha;
-    beta[k0] = 2.0 / (x2 - x0 * x0 + v(k0) * v(k0));
-    V.col(k0) = v;
-    M.col(k0).tail(6 - k0).setZero();
-    M(k0, k0) = alpha;
-    for (int j = k0 + 1; j < n; ++j) M.col(j) -= (beta[k0] * v.dot(M.col(j))) * v;
-  }
+  if (!householder<n>(M, V, beta, std::make_integer_sequence<int, n>{})) return false;
   // the independence bound from R (n x n, upper): |R|_F^2 |R^-1|_F^2 < 1e12
   double r2 = 0, ri2 = 0;
   Eigen::Matrix<double, n, n> Ri;
