@@ -34,9 +34,15 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
   Vec3 wa[3];
   Mat3 Racc = Mat3::Identity();
   for (int k = 0; k < 3; ++k) {
-    const Vec3 a = Vec3::Unit(m.rotation_axes[static_cast<std::size_t>(k)]);
+    const auto ku = static_cast<std::size_t>(k);
+    const Vec3 a = Vec3::Unit(m.rotation_axes[ku]);
     wa[k] = Racc * a;
-    Racc = Racc * Eigen::AngleAxisd(d.pose(3 + k), a).toRotationMatrix();
+    // (a task angle keeps its value through the Newton steps of a pose: its rotation once)
+    if (!(w.angle[ku] == d.pose(3 + k))) {
+      w.angle[ku] = d.pose(3 + k);
+      w.angle_R[ku] = Eigen::AngleAxisd(d.pose(3 + k), a).toRotationMatrix();
+    }
+    Racc = Racc * w.angle_R[ku];
   }
   d.R = Racc;
   const double L = w.L;

@@ -230,6 +230,9 @@ struct mechanism::PoseData::Work {
   Mat3 solved_R = Mat3::Identity();
   Eigen::VectorXd limb_residual;            ///< per limb, mm
   std::vector<Vec3> limb_p;                 ///< per limb, the platform point as it carries it (mm)
+  /// linearise(): the platform's three angles (rad) of its last call and their rotations
+  std::array<double, 3> angle{NAN, NAN, NAN};
+  std::array<Mat3, 3> angle_R{};
   Eigen::VectorXd unit_scale;               ///< per unknown: 1 (mm) or L (rad -> mm)
   // configurations: start of close_loops, last accepted continuation step
   Eigen::VectorXd theta_start, theta_acc;
