@@ -31,11 +31,14 @@ using Progress = std::function<void(std::size_t, std::size_t)>;
 /// or ill_conditioned). Each thread owns one Row (its scratch), so the per-pose work does not
 /// allocate. Polls pkm::interrupt_requested() once per row: once set, the remaining rows are
 /// skipped and Interrupted is thrown after the threads join.
+/// Sizes map.value (0) and map.status (ok) for outer.size() x inner.size() poses, on huge pages
+/// where the system offers them (fewer page faults on a large map).
+void size_map(Map2D& map);
+
 template <class Row, class EvalRow>
 void sweep_whole_rows(Map2D& map, const EvalRow& eval_row, const Progress& progress = {}) {
   const std::size_t nr = map.outer.size(), nc = map.inner.size();
-  map.value.assign(nr * nc, 0.0);
-  map.status.assign(nr * nc, PoseStatus::ok);
+  size_map(map);
   std::atomic<std::size_t> done{0};
   const long n_rows = static_cast<long>(nr);
 #pragma omp parallel
