@@ -21,17 +21,6 @@ const char* to_string(JointType t) {
   return "?";
 }
 
-int freedoms(JointType t) {
-  switch (t) {
-    case JointType::R:
-    case JointType::P: return 1;
-    case JointType::U:
-    case JointType::C: return 2;
-    case JointType::S: return 3;
-  }
-  return 0;
-}
-
 int Machine::parallel_task_count() const {
   int n = 0;
   for (const auto& t : task) n += t.pose_index >= 0 ? 1 : 0;

@@ -28,8 +28,18 @@ struct Place {
 
 enum class JointType { R, P, U, S, C };
 const char* to_string(JointType t);
-/// Number of scalar freedoms: R 1, P 1, U 2, S 3, C 2.
-int freedoms(JointType t);
+/// Number of scalar freedoms: R 1, P 1, U 2, S 3, C 2. (Inline: every walk along a limb asks it
+/// a joint.)
+constexpr int freedoms(JointType t) {
+  switch (t) {
+    case JointType::R:
+    case JointType::P: return 1;
+    case JointType::U:
+    case JointType::C: return 2;
+    case JointType::S: return 3;
+  }
+  return 0;
+}
 /// Most joint freedoms one limb may have (the per-limb rank tests are fixed-size); the loader
 /// rejects a file with more, naming the limb (docs/machine-format.md, "Limits on inputs").
 inline constexpr int max_limb_freedoms = 24;
