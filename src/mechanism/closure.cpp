@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 #include <fmt/format.h>
 
 #include "pkm/core/units.hpp"
@@ -207,28 +206,6 @@ void back_limb(Work& w, std::size_t i) {
   backward(Lm, z);
 }
 
-/// Runs Body<K>::run(args...) with K the limb's freedom count when it is 1..6, else Eigen::Dynamic.
-template <template <int> class Body, typename... Args>
-auto by_freedoms(int k, Args&&... args) {
-  switch (k) {
-    case 1: return Body<1>::run(std::forward<Args>(args)...);
-    case 2: return Body<2>::run(std::forward<Args>(args)...);
-    case 3: return Body<3>::run(std::forward<Args>(args)...);
-    case 4: return Body<4>::run(std::forward<Args>(args)...);
-    case 5: return Body<5>::run(std::forward<Args>(args)...);
-    case 6: return Body<6>::run(std::forward<Args>(args)...);
-    default: return Body<Eigen::Dynamic>::run(std::forward<Args>(args)...);
-  }
-}
-template <int K>
-struct Eliminate {
-  static bool run(Work& w, std::size_t i, double mu) { return eliminate_limb<K>(w, i, mu); }
-};
-template <int K>
-struct Back {
-  static void run(Work& w, std::size_t i) { back_limb<K>(w, i); }
-};
-
 /// Least-squares step J dx = -e: (Js^T Js + mu I) y = -Js^T e, Js = J D^-1, dx = D^-1 y.
 /// J is block-sparse: the columns of limb i's freedoms are zero outside its six rows (Jt), so
 /// the normal matrix is block diagonal but for the free coordinates, which every limb shares
@@ -252,13 +229,14 @@ bool solve_step(Work& w) {
     w.g(b) = -w.F.col(b).dot(e_sum);
   }
   for (std::size_t i = 0; i < w.limbs.size(); ++i)
-    if (!by_freedoms<Eliminate>(w.limbs[i].freedoms, w, i, mu)) return false;
+    if (!with_size(w.limbs[i].freedoms, [&](auto k) { return eliminate_limb<decltype(k)::value>(w, i, mu); })) return false;
   if (nf > 0) {
     if (!cholesky_lower(w.S)) return false;
     forward(w.S, w.g.data());
     backward(w.S, w.g.data());
   }
-  for (std::size_t i = 0; i < w.limbs.size(); ++i) by_freedoms<Back>(w.limbs[i].freedoms, w, i);
+  for (std::size_t i = 0; i < w.limbs.size(); ++i)
+    with_size(w.limbs[i].freedoms, [&](auto k) { back_limb<decltype(k)::value>(w, i); });
   for (Eigen::Index k = 0; k < w.n_unknown; ++k) w.dx(k) = w.g(k) / w.colscale(k);
   return w.dx.allFinite();
 }

@@ -7,7 +7,6 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <utility>
 
 #include "pkm/beam/segment.hpp"
 #include "pkm/mechanism/chain.hpp"
@@ -116,18 +115,14 @@ PoseStatus add_limb_n(const Limb& L, const PoseData& d, const PoseData::Work& w,
   return PoseStatus::ok;
 }
 
-/// add_limb_n() for the limb's number of wrenches (0: nothing to add).
+/// add_limb_n() for the limb's number of wrenches (at most six; none: nothing to add).
 template <typename... Args>
 PoseStatus add_limb(const WrenchBasis& wb, Args&&... args) {
-  switch (wb.W_O.cols()) {
-    case 0: return PoseStatus::ok;
-    case 1: return add_limb_n<1>(std::forward<Args>(args)...);
-    case 2: return add_limb_n<2>(std::forward<Args>(args)...);
-    case 3: return add_limb_n<3>(std::forward<Args>(args)...);
-    case 4: return add_limb_n<4>(std::forward<Args>(args)...);
-    case 5: return add_limb_n<5>(std::forward<Args>(args)...);
-    default: return add_limb_n<6>(std::forward<Args>(args)...);
-  }
+  return with_size(static_cast<int>(wb.W_O.cols()), [&](auto nw) {
+    constexpr int NW = decltype(nw)::value;
+    if constexpr (NW == Eigen::Dynamic) return PoseStatus::ok;  // (0 wrenches)
+    else return add_limb_n<NW>(args...);
+  });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "pkm/mechanism/chain.hpp"
@@ -102,6 +103,22 @@ Motion walk_limb(const Limb& L, const double* v, Visit&& visit) {
     v += freedoms(J.type);
   }
   return G;
+}
+
+/// f(std::integral_constant<int, N>{}) with N = n when n is 1..6, else with N = Eigen::Dynamic:
+/// the one dispatch of the per-limb kernels whose size (freedoms, twists, wrenches) is a template
+/// argument, so that their small loops unroll on fixed-size blocks.
+template <typename F>
+decltype(auto) with_size(int n, F&& f) {
+  switch (n) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    default: return f(std::integral_constant<int, Eigen::Dynamic>{});
+  }
 }
 
 /// Largest number of joint freedoms in one limb (fixed-size rank tests).

@@ -161,16 +161,12 @@ bool wrench_basis_qr(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dyna
 
 void wrench_basis(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>& T, int actuated_col,
                   const Vec3& c, double L, WrenchBasis& s) {
-  bool done = false;
-  switch (T.cols()) {
-    case 1: done = wrench_basis_qr<1>(T, actuated_col, c, L, s); break;
-    case 2: done = wrench_basis_qr<2>(T, actuated_col, c, L, s); break;
-    case 3: done = wrench_basis_qr<3>(T, actuated_col, c, L, s); break;
-    case 4: done = wrench_basis_qr<4>(T, actuated_col, c, L, s); break;
-    case 5: done = wrench_basis_qr<5>(T, actuated_col, c, L, s); break;
-    case 6: done = wrench_basis_qr<6>(T, actuated_col, c, L, s); break;
-    default: break;  // none, or more than six: the general path
-  }
+  // none, or more than six: the general path
+  const bool done = with_size(static_cast<int>(T.cols()), [&](auto size) {
+    constexpr int n = decltype(size)::value;
+    if constexpr (n == Eigen::Dynamic) return false;
+    else return wrench_basis_qr<n>(T, actuated_col, c, L, s);
+  });
   if (!done) wrench_basis_svd(T, actuated_col, c, L, s);
 }
 
