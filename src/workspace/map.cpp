@@ -14,8 +14,8 @@ std::size_t Map2D::count(PoseStatus s) const { return static_cast<std::size_t>(s
 namespace {
 /// Asks the kernel for transparent huge pages on the whole 2 MiB pages of [p, p + bytes) (Linux;
 /// a hint, without effect where huge pages are off). A map's arrays are first written in one
-/// pass: with 4 KiB pages a 1001 x 1001 map took some 2,300 page faults, a third of the run of
-/// the built-in kernel's map on this machine's virtual CPU.
+/// pass: with 4 KiB pages the built-in kernel's 1001 x 1001 npy map took 3,669 page faults (1,625
+/// with this hint), its serial zero fill and faults 27 % of the run on the project's virtual CPU.
 void huge_pages(const void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
