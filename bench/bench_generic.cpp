@@ -170,11 +170,12 @@ void BM_PoseGallery(benchmark::State& st, const std::string& name) {
   mechanism::reset_to_home(g.m, d);
   std::size_t j = 0;
   double kappa = 0;
-  long iterations = 0, poses = 0, failed = 0;
+  long iterations = 0, walks = 0, poses = 0, failed = 0;
   for (auto _ : st) {
     if (j == 0) mechanism::reset_to_home(g.m, d);  // a map row starts from home
     const PoseStatus s = mechanism::close_loops(g.m, g.tasks[j], d);
     iterations += d.iterations;
+    walks += d.walks;
     ++poses;
     const PoseStatus sv = mechanism::vsi(g.m, d, wrench(), kappa);
     failed += s == PoseStatus::ok && (sv == PoseStatus::ok || sv == PoseStatus::ill_conditioned) ? 0 : 1;
@@ -183,6 +184,7 @@ void BM_PoseGallery(benchmark::State& st, const std::string& name) {
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations()));
   st.counters["newton_per_pose"] = static_cast<double>(iterations) / static_cast<double>(poses);
+  st.counters["walks_per_pose"] = static_cast<double>(walks) / static_cast<double>(poses);
   st.counters["failed"] = static_cast<double>(failed) / static_cast<double>(poses);
   st.counters["limbs"] = static_cast<double>(g.m.limbs.size());
   st.counters["freedoms"] = g.freedoms;

@@ -26,6 +26,9 @@ foreach(area_dir ${PKM_TEST_AREAS} ${PKM_TEST_MACHINES})
     PKM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PKM_BINARY="$<TARGET_FILE:pkm_cli>"
     PKM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(area STREQUAL "mechanism")  # white-box tests of the closure's workspace (src/mechanism/work.hpp)
+    target_include_directories(test_${area} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  endif()
   if(area STREQUAL "mujoco")
     target_include_directories(test_${area} PRIVATE ${MUJOCO_INCLUDE})
     target_link_libraries(test_${area} PRIVATE ${MUJOCO_LIB})

@@ -234,12 +234,10 @@ void reset_to_home(const Machine& m, PoseData& d) {
   w->theta_start = w->theta;
   w->theta_acc = w->theta;
   w->task_start.setZero(static_cast<Eigen::Index>(m.task.size()));
-  w->theta_last = w->theta;
-  w->theta_prev = w->theta;
-  w->theta_prev2 = w->theta;
-  w->task_last = w->task_start;
-  w->task_prev = w->task_start;
-  w->task_prev2 = w->task_start;
+  for (int k = 0; k < PoseData::Work::kHistory; ++k) {
+    w->theta_hist[static_cast<std::size_t>(k)] = w->theta;
+    w->task_hist[static_cast<std::size_t>(k)] = w->task_start;
+  }
 
   home_ranks(m, d, *w);
 

@@ -26,11 +26,10 @@ using Work = PoseData::Work;
 /// residual component (mm). Fills the free coordinates' block F, the current joint twists w.T,
 /// the joint frames and link rotations, the limbs' ends (limb_p: jacobian_columns() turns the
 /// twists into the limbs' Jacobian columns) and the per-limb residuals.
-double linearise(const Machine& m, PoseData& d, Work& w) {
+/// The platform's p and R at d.pose, and the spatial angular velocity of the platform per unit
+/// rate of each angle (intrinsic order) in wa; R is platform_rotation() (the same operations).
+void platform_pose(const Machine& m, PoseData& d, Work& w, Vec3 (&wa)[3]) {
   d.p = d.pose.head<3>();
-  // spatial angular velocity of the platform per unit rate of each angle (intrinsic order); the
-  // product is platform_rotation() (the same operations)
-  Vec3 wa[3];
   Mat3 Racc = Mat3::Identity();
   for (int k = 0; k < 3; ++k) {
     const auto ku = static_cast<std::size_t>(k);
@@ -44,6 +43,12 @@ double linearise(const Machine& m, PoseData& d, Work& w) {
     Racc = Racc * w.angle_R[ku];
   }
   d.R = Racc;
+}
+
+double linearise(const Machine& m, PoseData& d, Work& w) {
+  ++d.walks;
+  Vec3 wa[3];
+  platform_pose(m, d, w, wa);
   const double L = w.L;
   // the free coordinates' block, the same in every limb's rows
   w.F.setZero();
@@ -258,6 +263,117 @@ void apply_step(const Machine& m, PoseData& d, Work& w) {
   }
 }
 
+/// True when the step just solved (w.dx, before apply_step()) certainly closes the loops, so
+/// that the limbs need not be walked again at its end: per limb, its size s (mm: its freedoms'
+/// and the free coordinates' components, angles times L, summed) is at most 1e-9 L, so that
+/// update_linearisation() gives the linearisation there with an error below (s / L)^2 = 1e-18
+/// relative (far below rounding), and the residual there is below the tolerance by the bound
+/// |e + J dx| + 4 s^2 (D + L) / L^2: the residual of the linear model (solve_step()'s scaled
+/// columns and step) and a bound of the second-order remainder of the product of exponentials
+/// (and of the logarithm's and Gauss-Newton Jacobian's deviation at a residual of the step's
+/// size), D the limb's reach from its end to its farthest joint point. Along a map row with the
+/// degree-4 predictor, s is some 1e-8 to 1e-6 mm and the bound some 1e-15 mm.
+bool step_closes(const Machine& m, const Work& w, double tol) {
+  const double L = w.L, s_max = 1e-9 * L;
+  const Eigen::Index nf = w.n_free;
+  double s_free = 0;
+  for (Eigen::Index f = 0; f < nf; ++f) s_free += std::abs(w.dx(f) * w.unit_scale(f));
+  for (std::size_t i = 0; i < w.limbs.size(); ++i) {
+    const LimbLayout& lay = w.limbs[i];
+    double s = s_free;
+    for (int k = 0; k < lay.freedoms; ++k) s += std::abs(w.dx(nf + lay.offset + k) * w.unit_scale(nf + lay.offset + k));
+    if (!(s <= s_max)) return false;
+    Vec6 el = w.e.segment<6>(static_cast<Eigen::Index>(6 * i));
+    for (int k = 0; k < lay.freedoms; ++k) el += w.Jt.col(lay.offset + k) * w.g(nf + lay.offset + k);
+    for (Eigen::Index f = 0; f < nf; ++f) el += w.F.col(f) * w.g(f);
+    double D2 = 0;
+    const auto jo = static_cast<std::size_t>(lay.joint_offset);
+    for (std::size_t j = jo; j < jo + m.limbs[i].joints.size(); ++j)
+      D2 = std::max(D2, (w.frames[j].point - w.limb_p[i]).squaredNorm());
+    if (!(el.cwiseAbs().maxCoeff() + 4 * s * s * (std::sqrt(D2) + L) / (L * L) < tol)) return false;
+  }
+  return true;
+}
+
+/// x += w x x for a 3-vector at x (scalar arithmetic: no temporaries read back, see
+/// jacobian_columns()).
+inline void carry(const double* w, double* x) {
+  const double x0 = x[0], x1 = x[1], x2 = x[2];
+  x[0] = x0 + (w[1] * x2 - w[2] * x1);
+  x[1] = x1 + (w[2] * x0 - w[0] * x2);
+  x[2] = x2 + (w[0] * x1 - w[1] * x0);
+}
+/// A point p += v + w x p.
+inline void carry_point(const double* z, double* p) {
+  const double p0 = p[0], p1 = p[1], p2 = p[2];
+  p[0] = p0 + z[0] + (z[4] * p2 - z[5] * p1);
+  p[1] = p1 + z[1] + (z[5] * p0 - z[3] * p2);
+  p[2] = p2 + z[2] + (z[3] * p1 - z[4] * p0);
+}
+/// A twist t ([v; w] about O) += [z, t] = [w_z x v - w x v_z; w_z x w].
+inline void carry_twist(const double* z, double* t) {
+  const double v0 = t[0], v1 = t[1], v2 = t[2], w0 = t[3], w1 = t[4], w2 = t[5];
+  t[0] = v0 + (z[4] * v2 - z[5] * v1) - (w1 * z[2] - w2 * z[1]);
+  t[1] = v1 + (z[5] * v0 - z[3] * v2) - (w2 * z[0] - w0 * z[2]);
+  t[2] = v2 + (z[3] * v1 - z[4] * v0) - (w0 * z[1] - w1 * z[0]);
+  t[3] = w0 + (z[4] * w2 - z[5] * w1);
+  t[4] = w1 + (z[5] * w0 - z[3] * w2);
+  t[5] = w2 + (z[3] * w1 - z[4] * w0);
+}
+/// A rotation R += [w] R, column by column.
+inline void carry_rotation(const double* w, Mat3& R) {
+  for (int c = 0; c < 3; ++c) carry(w, &R(0, c));
+}
+
+/// After apply_step() of a step that step_closes(): the linearisation of the last linearise()
+/// carried to the new configuration to first order, as the walk there would give it. A limb's
+/// motion at theta + dx is exp(sum_k dx_k xi_k) G(theta) to first order, xi_k the spatial twists
+/// at theta (each joint's freedoms are products of exponentials, an S joint's step left-multiplies
+/// its rotation): the joint frames and twists of joint j move with the twist z_j = sum over the
+/// freedoms before it (a U joint's second axis also with its first), points by v + w x p,
+/// directions by w x a, twists by the bracket [z_j, xi]; link rotations by [w] R; the platform
+/// is set from its pose.
+void update_linearisation(const Machine& m, PoseData& d, Work& w) {
+  Vec3 wa[3];
+  platform_pose(m, d, w, wa);
+  const Eigen::Index nf = w.n_free;
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    const LimbLayout& lay = w.limbs[i];
+    const Limb& limb = m.limbs[i];
+    const auto jo = static_cast<std::size_t>(lay.joint_offset);
+    double z[6] = {0, 0, 0, 0, 0, 0};
+    int c = lay.offset;
+    for (std::size_t j = 0; j < limb.joints.size(); ++j) {
+      const Joint& J = limb.joints[j];
+      const int n = freedoms(J.type);
+      if (j > 0) carry_rotation(z + 3, w.link_R[jo + j - 1]);
+      JointFrame& f = w.frames[jo + j];
+      carry_point(z, f.point.data());
+      double t0[6];
+      const double* tc = &w.T(0, c);
+      for (int r = 0; r < 6; ++r) t0[r] = tc[r];
+      const double d0 = w.dx(nf + c);
+      double zu[6];  // a U joint's second axis and twist: carried by its first rotation too
+      if (J.type == JointType::U)
+        for (int r = 0; r < 6; ++r) zu[r] = z[r] + d0 * t0[r];
+      carry(z + 3, f.axis.data());
+      carry(J.type == JointType::U ? zu + 3 : z + 3, f.axis2.data());
+      // the joint's own freedoms carry the links after it (and a U joint's second axis only)
+      double dz[6] = {0, 0, 0, 0, 0, 0};
+      for (int k = 0; k < n; ++k) {
+        double* t = &w.T(0, c + k);
+        const double dk = w.dx(nf + c + k);
+        for (int r = 0; r < 6; ++r) dz[r] += dk * t[r];  // (the twists before the step: first order)
+        carry_twist(J.type == JointType::U && k == 1 ? zu : z, t);
+      }
+      for (int r = 0; r < 6; ++r) z[r] += dz[r];
+      c += n;
+    }
+    // (the limbs' ends need no carrying: only the next solve_step() reads them, after a walk)
+    if (!limb.joints.empty()) carry_rotation(z + 3, w.link_R[jo + limb.joints.size() - 1]);
+  }
+}
+
 /// Newton from the current configuration at the current task values (in d.pose).
 bool newton(const Machine& m, PoseData& d, Work& w, const ClosureOptions& opt) {
   double r = linearise(m, d, w);
@@ -270,9 +386,14 @@ bool newton(const Machine& m, PoseData& d, Work& w, const ClosureOptions& opt) {
     // a step longer than half the machine (or half a radian) leaves the branch: shorten the
     // continuation step instead
     if ((w.dx.cwiseProduct(w.unit_scale)).cwiseAbs().maxCoeff() > 0.5 * w.L) return false;
+    const bool closes = step_closes(m, w, opt.tolerance);
     apply_step(m, d, w);
-    r = linearise(m, d, w);
     ++d.iterations;
+    if (closes) {
+      update_linearisation(m, d, w);
+      return true;
+    }
+    r = linearise(m, d, w);
     if (!(r < 1e3 * r0)) return false;             // diverging
     if (it >= 8 && r > 0.9 * r_prev) return false;  // stalled: no solution nearby
     r_prev = r;
@@ -511,6 +632,7 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   ClosureOptions opt_scaled = opt;
   opt_scaled.tolerance = closure_tolerance(opt.tolerance, w.L + w.p_home.norm());
   d.iterations = 0;
+  d.walks = 0;
   for (std::size_t i = 0; i < task.size(); ++i)
     if (m.task[i].head_joint >= 0) d.head[static_cast<std::size_t>(m.task[i].head_joint)] = task[i];
 
@@ -524,44 +646,64 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
 
   // predictor: when the start is the last converged configuration and the target continues the
   // line of the last task values (as along a map row), Newton's first attempt starts from the
-  // extrapolation of the last configurations: quadratic through the last three when they lie on
-  // that line too (one Newton iteration a pose along a map row), else linear through the last
-  // two (fewer iterations than from the start); a failed attempt falls back to the start as before
+  // polynomial extrapolation of the last configurations, through as many of the last kHistory
+  // (degree up to 4) as lie on that line in order with steps of comparable length, else from
+  // the linear one through the last two. Along a map row of 401 points the degree-4 prediction
+  // is within about 1e-7 mm (the quadratic one 1e-4 mm): one Newton step then closes the loops
+  // to well below the tolerance, certainly so by its size (step_closes()), and the limbs are
+  // walked once a pose. A failed attempt falls back to the start as before.
   w.solved = false;
-  if (w.n_converged >= 2 && w.theta == w.theta_last && d.pose == w.pose_last) {
-    double d11 = 0, d12 = 0, d22 = 0, d10 = 0, d00 = 0;
+  if (w.n_converged >= 2 && w.theta == w.theta_hist[0] && d.pose == w.pose_hist[0]) {
+    // node positions along the line in units of the last step: s_0 = 0 (last), s_1 = -1, ...
+    const auto& t0 = w.task_hist[0];
+    double aa = 0, ab = 0, bb = 0;
     for (std::size_t i = 0; i < task.size(); ++i) {
       if (m.task[i].pose_index < 0) continue;
       const auto k = static_cast<Eigen::Index>(i);
-      const double a = w.task_last(k) - w.task_prev(k), b = task[i] - w.task_last(k);
-      const double a0 = w.task_prev(k) - w.task_prev2(k);
-      d11 += a * a;
-      d12 += a * b;
-      d22 += b * b;
-      d10 += a * a0;
-      d00 += a0 * a0;
+      const double a = t0(k) - w.task_hist[1](k), b = task[i] - t0(k);
+      aa += a * a;
+      ab += a * b;
+      bb += b * b;
     }
-    const double lambda = d11 > 0 ? d12 / d11 : 0;
-    const bool collinear = d11 > 0 && d22 - lambda * d12 <= 1e-12 * d22;  // |b - lambda a|^2 small
+    const double lambda = aa > 0 ? ab / aa : 0;
+    const bool collinear = aa > 0 && bb - lambda * ab <= 1e-12 * bb;  // |b - lambda a|^2 small
     if (collinear && lambda > 0 && lambda <= 2) {
-      // the step before the last, in units of the last: mu (> 0 in line and the same way)
-      const double mu = d10 / d11;
-      const bool quadratic = w.n_converged >= 3 && d00 > 0 && d00 - mu * d10 <= 1e-12 * d00 && mu >= 0.5 && mu <= 2;
-      if (quadratic) {
-        // Lagrange weights of the nodes 0 (last), -1 (prev), -1 - mu (prev2) at lambda
-        const double l0 = (lambda + 1) * (lambda + 1 + mu) / (1 + mu), l1 = -lambda * (lambda + 1 + mu) / mu,
-                     l2 = lambda * (lambda + 1) / (mu * (1 + mu));
-        w.theta = l0 * w.theta_last + l1 * w.theta_prev + l2 * w.theta_prev2;
-        for (int f = 0; f < w.n_free; ++f) {
-          const int idx = w.free_index[static_cast<std::size_t>(f)];
-          d.pose(idx) = l0 * w.pose_last(idx) + l1 * w.pose_prev(idx) + l2 * w.pose_prev2(idx);
+      std::array<double, Work::kHistory> node{};
+      node[1] = -1;
+      int n = 2;
+      for (; n < w.n_converged; ++n) {
+        // the step from node n to node n - 1, in units of the last: mu (> 0 in line and the same way)
+        double ac = 0, cc = 0;
+        for (std::size_t i = 0; i < task.size(); ++i) {
+          if (m.task[i].pose_index < 0) continue;
+          const auto k = static_cast<Eigen::Index>(i);
+          const double a = t0(k) - w.task_hist[1](k);
+          const double c = w.task_hist[static_cast<std::size_t>(n - 1)](k) - w.task_hist[static_cast<std::size_t>(n)](k);
+          ac += a * c;
+          cc += c * c;
         }
-      } else {
-        w.theta += lambda * (w.theta_last - w.theta_prev);
-        for (int f = 0; f < w.n_free; ++f) {
-          const int idx = w.free_index[static_cast<std::size_t>(f)];
-          d.pose(idx) += lambda * (w.pose_last(idx) - w.pose_prev(idx));
-        }
+        const double mu = ac / aa;
+        if (!(cc > 0 && cc - mu * ac <= 1e-12 * cc && mu >= 0.5 && mu <= 2)) break;
+        node[static_cast<std::size_t>(n)] = node[static_cast<std::size_t>(n - 1)] - mu;
+      }
+      // Lagrange weights of the nodes at lambda
+      std::array<double, Work::kHistory> l{};
+      for (int i = 0; i < n; ++i) {
+        double li = 1;
+        for (int j = 0; j < n; ++j)
+          if (j != i) {
+            const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
+            li *= (lambda - node[ju]) / (node[iu] - node[ju]);
+          }
+        l[static_cast<std::size_t>(i)] = li;
+      }
+      w.theta = l[0] * w.theta_hist[0];
+      for (int i = 1; i < n; ++i) w.theta += l[static_cast<std::size_t>(i)] * w.theta_hist[static_cast<std::size_t>(i)];
+      for (int f = 0; f < w.n_free; ++f) {
+        const int idx = w.free_index[static_cast<std::size_t>(f)];
+        double v = 0;
+        for (int i = 0; i < n; ++i) v += l[static_cast<std::size_t>(i)] * w.pose_hist[static_cast<std::size_t>(i)](idx);
+        d.pose(idx) = v;
       }
     }
   }
@@ -620,16 +762,14 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
     return d.status;
   }
   store_theta(m, d, w);
-  w.theta_prev2.swap(w.theta_prev);
-  w.theta_prev.swap(w.theta_last);
-  w.theta_last = w.theta;
-  w.pose_prev2 = w.pose_prev;
-  w.pose_prev = w.pose_last;
-  w.pose_last = d.pose;
-  w.task_prev2.swap(w.task_prev);
-  w.task_prev.swap(w.task_last);
-  for (std::size_t i = 0; i < task.size(); ++i) w.task_last(static_cast<Eigen::Index>(i)) = task[i];
-  w.n_converged = std::min(3, w.n_converged + 1);
+  // the history one place older (swaps: no allocation), this configuration the last
+  std::rotate(w.theta_hist.rbegin(), w.theta_hist.rbegin() + 1, w.theta_hist.rend());
+  std::rotate(w.pose_hist.rbegin(), w.pose_hist.rbegin() + 1, w.pose_hist.rend());
+  std::rotate(w.task_hist.rbegin(), w.task_hist.rbegin() + 1, w.task_hist.rend());
+  w.theta_hist[0] = w.theta;
+  w.pose_hist[0] = d.pose;
+  for (std::size_t i = 0; i < task.size(); ++i) w.task_hist[0](static_cast<Eigen::Index>(i)) = task[i];
+  w.n_converged = std::min(Work::kHistory, w.n_converged + 1);
   d.status = PoseStatus::ok;
   d.message.clear();
   // a pose that closes outside the joint limits is not reachable (before the singularity test:

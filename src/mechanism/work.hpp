@@ -255,11 +255,12 @@ struct mechanism::PoseData::Work {
   Eigen::VectorXd theta_start, theta_acc;
   Vec6 pose_start = Vec6::Zero(), pose_acc = Vec6::Zero();
   Eigen::VectorXd task_start;               ///< task values of the start configuration
-  // the last three converged configurations of close_loops (for the predictor of a warm start
-  // that continues along a line of task values, as along a map row)
-  int n_converged = 0;                       ///< how many of them are valid (0..3)
-  Eigen::VectorXd theta_last, theta_prev, theta_prev2;
-  Vec6 pose_last = Vec6::Zero(), pose_prev = Vec6::Zero(), pose_prev2 = Vec6::Zero();
-  Eigen::VectorXd task_last, task_prev, task_prev2;  ///< their task values (pose task coordinates)
+  // the last converged configurations of close_loops, the last first (for the predictor of a
+  // warm start that continues along a line of task values, as along a map row)
+  static constexpr int kHistory = 5;          ///< nodes of the predictor (degree 4)
+  int n_converged = 0;                        ///< how many of them are valid (0..kHistory)
+  std::array<Eigen::VectorXd, kHistory> theta_hist;
+  std::array<Vec6, kHistory> pose_hist{};
+  std::array<Eigen::VectorXd, kHistory> task_hist;  ///< their task values (pose task coordinates)
 };
 }  // namespace pkm

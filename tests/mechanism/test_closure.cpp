@@ -369,28 +369,87 @@ TEST(Closure, FarPosesCloseInFewIterations) {
   EXPECT_LE(total[2], 84);
 }
 
-TEST(Closure, MapRowsUseTheLinearPredictor) {
-  // along a straight row of task values each pose starts from the linear extrapolation of the
-  // last two solutions, which is second-order close: two Newton iterations a pose, against
-  // three from the last solution. A turn (a step not in line with the last) is not extrapolated
-  // (an extrapolation the wrong way costs more). Bounds 5 % above the counts measured (printed).
+TEST(Closure, MapRowsUseThePredictorAndWalkTheLimbsOnce) {
+  // along a straight row of task values each pose starts from the polynomial extrapolation of
+  // the last solutions (degree up to 4): one Newton iteration a pose. On a row as fine as a map's
+  // (0.25 deg steps: 241 points over 60 deg) that step is so small that it certainly closes the
+  // loops, and the limbs are walked once a pose (at the prediction); on a coarse one (1 deg) a
+  // second walk checks the step's end. A turn (a step not in line with the last) is not
+  // extrapolated (an extrapolation the wrong way costs more). Bounds just above the counts
+  // measured (printed).
   const auto m = test::upr_pru();
   mech::PoseData d;
-  mech::reset_to_home(m, d);
-  int row = 0, turn = 0;
-  for (int i = 0; i <= 60; ++i) {
-    ASSERT_EQ(mech::close_loops(m, {(-30 + i) * units::deg, 10 * units::deg, 380}, d), PoseStatus::ok);
-    if (i >= 2) row += d.iterations;
-  }
+  auto row = [&](double step, int& iterations, int& walks) {
+    mech::reset_to_home(m, d);
+    iterations = walks = 0;
+    for (int i = 0; i * step <= 60; ++i) {
+      ASSERT_EQ(mech::close_loops(m, {(-30 + i * step) * units::deg, 10 * units::deg, 380}, d), PoseStatus::ok);
+      // (from the sixth pose: the predictor has its five nodes)
+      if (i >= 5) {
+        iterations += d.iterations;
+        walks += d.walks;
+      }
+    }
+  };
+  int fine_it = 0, fine_walks = 0, coarse_it = 0, coarse_walks = 0;
+  row(0.25, fine_it, fine_walks);
+  row(1.0, coarse_it, coarse_walks);
   // a zig-zag: every step turns by 90 degrees in the (beta, z) plane
+  int turn = 0;
   for (int i = 0; i < 20; ++i) {
     const double b = 30 * units::deg + (i / 2) * 1 * units::deg, z = 380 + ((i + 1) / 2) * 2.0;
     ASSERT_EQ(mech::close_loops(m, {b, 10 * units::deg, z}, d), PoseStatus::ok);
     if (i >= 2) turn += d.iterations;
   }
-  std::printf("Newton iterations: 59 poses along a row %d, 18 poses of a zig-zag %d\n", row, turn);
-  EXPECT_LE(row, 124);  // measured 118 (177 would be three a pose)
-  EXPECT_LE(turn, 57);  // measured 54
+  std::printf("236 poses of a 0.25 deg row: %d Newton iterations, %d limb walks; 56 poses of a 1 deg row: %d, %d; 18 "
+              "poses of a zig-zag: %d iterations\n",
+              fine_it, fine_walks, coarse_it, coarse_walks, turn);
+  EXPECT_LE(fine_it, 238);     // measured 236 (one a pose)
+  EXPECT_LE(fine_walks, 238);  // measured 236 (472 would be two a pose)
+  EXPECT_LE(coarse_it, 58);    // measured 56
+  EXPECT_LE(coarse_walks, 114);  // measured 112
+  EXPECT_LE(turn, 57);           // measured 54
+}
+
+TEST(Closure, OneWalkLinearisationEqualsTheWalk) {
+  // A pose closed by a step that certainly closes the loops keeps the linearisation of the walk
+  // before the step carried to first order (twists, joint frames, link rotations): vsi() uses
+  // it, stiffness_limbs() walks the limbs again at the joint values. Along fine rows the two
+  // kappas agree as closely as at the poses closed with a second walk (printed): a U joint's
+  // second axis, S joints and sections that face a way included. A carried quantity wrong in
+  // its first order would be off by the step's size relative, 1e-10 or more. Bounds just above
+  // the deviations measured (the 2-UPR-PRU's noise is its conditioning: 1e-12 after a walk too).
+  const auto gs = test::stewart_geometry();
+  const mech::Machine machines[3] = {test::upr_pru(), test::oriented(test::rps3()), test::oriented(test::stewart(gs), true)};
+  const double bound[3] = {2e-12, 8e-13, 1e-14};  // measured 1.3e-12, 3.8e-13, 4.1e-15
+  const Vec6 W(0.3, -0.5, 1.0, 40.0, -60.0, 25.0);
+  for (int k = 0; k < 3; ++k) {
+    const auto& m = machines[k];
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    double worst[2] = {0, 0};
+    int one_walk = 0;
+    for (int i = 0; i <= 120; ++i) {
+      const double u = -1 + i / 60.0;
+      std::vector<double> t;
+      if (k == 0) t = {30 * u * units::deg, 10 * units::deg, 380};
+      else if (k == 2) t = {20 * u, -5, 400 + 10 * u, 0.1 * u, 0.05, -0.1 * u};
+      else t = {330 + 40 * u, 10 * u * units::deg, 5 * units::deg};
+      ASSERT_EQ(mech::close_loops(m, t, d), PoseStatus::ok) << m.name << ": " << d.message;
+      const bool one = d.walks == 1 && d.iterations == 1;
+      one_walk += one ? 1 : 0;
+      double kappa = 0;
+      ASSERT_EQ(mech::vsi(m, d, W, kappa), PoseStatus::ok) << m.name;
+      const auto r = stiffness::evaluate(mech::stiffness_limbs(m, d), mech::reference_point(m, d), W);
+      double& e = worst[one ? 0 : 1];
+      e = std::max(e, std::abs(kappa - r.vsi) / r.vsi);
+    }
+    std::printf("%-10s %3d of 121 poses closed with one walk: vsi against evaluate, worst relative %.2e there, %.2e "
+                "at the others\n",
+                m.name.c_str(), one_walk, worst[0], worst[1]);
+    EXPECT_GE(one_walk, k == 0 ? 20 : 110) << m.name;  // measured 23 (0.5 deg steps), 116, 117
+    EXPECT_LT(worst[0], bound[k]) << m.name;
+  }
 }
 
 TEST(Closure, ReferencePointMovesWithThePlatform) {

@@ -32,6 +32,9 @@ struct PoseData {
   Vec3 p = Vec3::Zero();         ///< platform origin in B, mm
   Mat3 R = Mat3::Identity();     ///< platform rotation (columns: P's axes in B)
   int iterations = 0;            ///< Newton iterations of the last close_loops()
+  /// Linearisations (walks of every limb) of the last close_loops(): along a map row one a pose
+  /// once the predictor has its history, when the Newton step certainly closes the loops.
+  int walks = 0;
 
   /// Joint freedoms of every limb, limb-major, joint by joint: R, P one value (rad, mm);
   /// U two (rad); C two (rad, then mm); S three (a rotation vector of the joint's own rotation,
