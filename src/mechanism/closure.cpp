@@ -22,10 +22,6 @@ namespace {
 
 using Work = PoseData::Work;
 
-/// Residual and linearisation at the configuration (d.pose, w.theta); returns the largest
-/// residual component (mm). Fills the free coordinates' block F, the current joint twists w.T,
-/// the joint frames and link rotations, the limbs' ends (limb_p: jacobian_columns() turns the
-/// twists into the limbs' Jacobian columns) and the per-limb residuals.
 /// The platform's p and R at d.pose, and the spatial angular velocity of the platform per unit
 /// rate of each angle (intrinsic order) in wa; R is platform_rotation() (the same operations).
 void platform_pose(const Machine& m, PoseData& d, Work& w, Vec3 (&wa)[3]) {
@@ -33,18 +29,21 @@ void platform_pose(const Machine& m, PoseData& d, Work& w, Vec3 (&wa)[3]) {
   Mat3 Racc = Mat3::Identity();
   for (int k = 0; k < 3; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    const Vec3 a = Vec3::Unit(m.rotation_axes[ku]);
-    wa[k] = Racc * a;
+    wa[k] = Racc.col(m.rotation_axes[ku]);
     // (a task angle keeps its value through the Newton steps of a pose: its rotation once)
     if (!(w.angle[ku] == d.pose(3 + k))) {
       w.angle[ku] = d.pose(3 + k);
-      w.angle_R[ku] = Eigen::AngleAxisd(d.pose(3 + k), a).toRotationMatrix();
+      w.angle_R[ku] = axis_rotation(m.rotation_axes[ku], d.pose(3 + k));
     }
     Racc = Racc * w.angle_R[ku];
   }
   d.R = Racc;
 }
 
+/// Residual and linearisation at the configuration (d.pose, w.theta); returns the largest
+/// residual component (mm). Fills the free coordinates' block F, the current joint twists w.T,
+/// the joint frames and link rotations, the limbs' ends (limb_p: jacobian_columns() turns the
+/// twists into the limbs' Jacobian columns) and the per-limb residuals.
 double linearise(const Machine& m, PoseData& d, Work& w) {
   ++d.walks;
   Vec3 wa[3];

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "work.hpp"
+
 namespace pkm::mechanism {
 
 std::string Place::str() const {
@@ -56,7 +58,7 @@ bool Machine::has_limits() const {
 
 Mat3 platform_rotation(const Machine& m, const Vec3& angles) {
   Mat3 R = Mat3::Identity();
-  for (int k = 0; k < 3; ++k) R = R * Eigen::AngleAxisd(angles(k), Vec3::Unit(m.rotation_axes[static_cast<std::size_t>(k)])).toRotationMatrix();
+  for (int k = 0; k < 3; ++k) R = R * axis_rotation(m.rotation_axes[static_cast<std::size_t>(k)], angles(k));
   return R;
 }
 

@@ -28,6 +28,19 @@ inline Mat3 exp_so3(const Vec3& s) {
   if (!(a > 0)) return Mat3::Identity();
   return Eigen::AngleAxisd(a, s / a).toRotationMatrix();
 }
+/// The rotation by `angle` (rad) about the coordinate axis `axis` (0, 1, 2: x, y, z) of B: its
+/// sine and cosine in place, the axis's row and column exact.
+inline Mat3 axis_rotation(int axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  Mat3 R = Mat3::Zero();
+  R(axis, axis) = 1;
+  R(i, i) = c;
+  R(j, j) = c;
+  R(i, j) = -s;
+  R(j, i) = s;
+  return R;
+}
 /// log of a rotation matrix: the rotation vector (rad), angle in [0, pi].
 /// Below 60 deg (the closure's residuals, the S joints' steps) from the skew part directly:
 /// w = vee(R - R^T) = 2 sin(angle) axis, angle = atan2(|w| / 2, (tr R - 1) / 2), both to a few
