@@ -416,9 +416,10 @@ TEST(Closure, OneWalkLinearisationEqualsTheWalk) {
   // before the step carried to first order (twists, joint frames, link rotations): vsi() uses
   // it, stiffness_limbs() walks the limbs again at the joint values. Along fine rows the two
   // kappas agree as closely as at the poses closed with a second walk (printed): a U joint's
-  // second axis, S joints and sections that face a way included. A carried quantity wrong in
-  // its first order would be off by the step's size relative, 1e-10 or more. Bounds just above
-  // the deviations measured (the 2-UPR-PRU's noise is its conditioning: 1e-12 after a walk too).
+  // second axis, S joints and sections that face a way included. (kappa is not sensitive enough
+  // to tell a carry term left out from rounding: ClosureLinearisation checks the carried
+  // quantities themselves.) Bounds just above the deviations measured (the 2-UPR-PRU's noise is
+  // its conditioning: 1e-12 after a walk too).
   const auto gs = test::stewart_geometry();
   const mech::Machine machines[3] = {test::upr_pru(), test::oriented(test::rps3()), test::oriented(test::stewart(gs), true)};
   const double bound[3] = {2e-12, 8e-13, 1e-14};  // measured 1.3e-12, 3.8e-13, 4.1e-15
