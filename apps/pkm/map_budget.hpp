@@ -13,19 +13,20 @@ namespace pkm::cli {
 // and its block of the closure's normal equations, which are block-sparse by limb (factored
 // limb by limb, the shared free coordinates on their Schur complement), so the whole is linear
 // in the limb count:  t = limbs * kGenericSecondsPerPoseLimb  (an inertia map:
-// kInertiaSecondsPerPoseLimb). Measured 2026-12-21 on this project's 2-core machine (busy with
-// other builds) as the user time of `OMP_NUM_THREADS=1 pkm vsi-map --no-figures` over the
-// machines' ranges, 200 x 200 poses: Stewart 15.2 us a pose (6 limbs, 2.5 us a limb), Tricept
-// 11.8 (4, 2.9), 3PTT-2R 9.5 (3, 3.2); the Stewart with 19 and 88 passive UPS limbs more (25,
-// 100 limbs, 100 x 100 poses): 65 and 208 us, 2.1 us a limb: linear. 5 us a limb is used (1.6x
-// the dearest measured; cold starts and unreachable poses cost more, which no estimate from
-// the grid alone can know). `pkm inertia-map` (the mass matrix per pose as well): Stewart 45 us
-// (7.5 a limb), Tricept 32 (8.0), the 100-limb Stewart 844 (8.4): 12 us a limb. (Before the
+// kInertiaSecondsPerPoseLimb). Measured 2026-12-22 on this project's 2-core machine (idle) as
+// the user time of `OMP_NUM_THREADS=1 pkm vsi-map --no-figures` over the machines' ranges, 200 x
+// 200 poses: Stewart 6.3 us a pose (6 limbs, 1.04 us a limb), Tricept 4.5 (4, 1.13), 3PTT-2R 3.5
+// (3, 1.17), 2-UPR-PRU 3.0 (3, 1.0); the Stewart with 94 passive UPS limbs more (100 limbs, 100
+// x 100 poses): 90 us, 0.9 us a limb: linear. 2 us a limb is used (1.7x the dearest measured;
+// cold starts and unreachable poses cost more, which no estimate from the grid alone can know).
+// `pkm inertia-map` (the mass matrix per pose as well): Stewart 17 us (2.9 a limb), Tricept 10.5
+// (2.6), 3PTT-2R 10.8 (3.6), the 100-limb Stewart 222 (2.2): 6 us a limb. (Before one limb walk a
+// pose, 2026-12-21: 2.1 to 3.2 us a limb, 5 used; inertia 7.5 to 8.4, 12 used. Before the
 // block-sparse closure: 30 us a limb and a term 1.2e-9 s n^3 in the n closure unknowns, 17 s
 // for one pose of a 400-limb machine.) The dedicated 2-UPR-PRU kernel: 0.59 us (docs/speed.md,
 // per-pose VSI, 1 thread; the mirrored path over a symmetric gamma grid is faster still).
-inline constexpr double kGenericSecondsPerPoseLimb = 5e-6;
-inline constexpr double kInertiaSecondsPerPoseLimb = 12e-6;
+inline constexpr double kGenericSecondsPerPoseLimb = 2e-6;
+inline constexpr double kInertiaSecondsPerPoseLimb = 6e-6;
 inline constexpr double kAcceleratedSecondsPerPose = 0.6e-6;
 // Memory, bytes per pose of one map while it is written: the map (value 8 B + status 4 B,
 // an enum of int), the CSV text (~45 B a line, held twice while the rows are joined); with

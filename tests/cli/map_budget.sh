@@ -27,8 +27,9 @@ expect_absent "$TMP/t1"
 grep -q -- '--force' "$TMP/stderr" && passes=$((passes + 1)) || fail "the time refusal does not name --force"
 
 # the generic path's estimate is linear in the limbs (issue 17): the Stewart with 94 passive UPS
-# limbs more (100 limbs) at 5 us per limb and pose; a 40 x 40 map runs (measured 208 us per
-# pose, 0.3 s), 3000 x 3000 poses (9e6 x 500 us = 1.25 h on one core) are refused
+# limbs more (100 limbs) at 2 us per limb and pose; a 40 x 40 map runs (measured 90 us per
+# pose, 0.15 s), 4400 x 4400 poses (19.4e6 x 200 us = 1.08 h on one core) are refused; an
+# inertia map at 6 us per limb and pose: 2600 x 2600 poses (6.76e6 x 600 us = 1.13 h)
 python3 - "$SRC/machines/stewart.yaml" "$TMP/stewart100.yaml" <<'PY'
 import re, sys
 src = open(sys.argv[1], encoding="utf-8").read().split("\n")
@@ -47,12 +48,12 @@ open(sys.argv[2], "w", encoding="utf-8").write("\n".join(src[:end] + extra + src
 PY
 expect_exit 0 "wrote" "$PKM" vsi-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:40 --grid y=-50:50:40 \
   --pose z=700,a=0,b=0,c=0 --wrench $W --out "$TMP/g1" --no-figures
-expect_exit 2 "would take about 1.25 h on 1 core (generic path at 500 us per pose and core" \
-  "$PKM" vsi-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:3000 --grid y=-50:50:3000 \
+expect_exit 2 "would take about 1.08 h on 1 core (generic path at 200 us per pose and core" \
+  "$PKM" vsi-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:4400 --grid y=-50:50:4400 \
   --pose z=700,a=0,b=0,c=0 --wrench $W --out "$TMP/g2" --no-figures
 expect_absent "$TMP/g2"
-expect_exit 2 "would take about 1.2 h on 1 core (generic path at 1.2e+03 us per pose and core" \
-  "$PKM" inertia-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:1900 --grid y=-50:50:1900 \
+expect_exit 2 "would take about 1.13 h on 1 core (generic path at 600 us per pose and core" \
+  "$PKM" inertia-map --machine "$TMP/stewart100.yaml" --grid x=-50:50:2600 --grid y=-50:50:2600 \
   --pose z=700,a=0,b=0,c=0 --out "$TMP/g3" --no-figures
 expect_absent "$TMP/g3"
 
