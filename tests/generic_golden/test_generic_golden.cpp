@@ -350,6 +350,63 @@ TEST_P(GenericGolden, MapRowAllocatesNothing) {
   EXPECT_GT(closed, 20);
 }
 
+TEST_P(GenericGolden, FineRowsCloseWithOneWalkAsColdSolvesDo) {
+  // rows as fine as a map's (401 poses) over each ranged coordinate, from twice its range below
+  // the middle to twice above (the others at 0.3 of their ranges): the closure warm started
+  // along the row (degree-4 predictor, one walk a pose when the step certainly closes the loops)
+  // finds the cold solve's status and assembly at every pose (joint values to 1e-9 mm or rad;
+  // both close to the closure tolerance), allocates nothing where it closes (a status message
+  // allocates), and walks the limbs once at most poses within the ranges. Measured: every pose
+  // equal; one walk at 99.9 to 100 % of the poses within the ranges (printed), but 86.9 % on the
+  // 2-UPR-PRU, whose wide angle ranges make these rows' steps 0.4 deg: its steps are then often
+  // above step_closes()' size limit (a map's row of 401 over the range: 98.9 %).
+  const auto m = gallery(GetParam());
+  std::vector<double> base;
+  std::vector<std::size_t> axes;
+  for (std::size_t k = 0; k < m.task.size(); ++k) {
+    const auto [lo, hi] = range(m, k);
+    base.push_back(lo + 0.3 * (hi - lo));
+    if (hi > lo) axes.push_back(k);
+  }
+  constexpr int n = 401;
+  int poses = 0, ok = 0, inside = 0, one_walk = 0;
+  long allocs = 0;
+  for (const std::size_t a : axes) {
+    const auto [lo, hi] = range(m, a);
+    std::vector<double> task = base;
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    for (int j = 0; j < n; ++j) {
+      const double u = 2.0 * (-1 + 2.0 * j / (n - 1));  // in half ranges from the middle
+      task[a] = 0.5 * (lo + hi) + u * 0.5 * (hi - lo);
+      test::alloc::count = 0;
+      test::alloc::armed = j > 0;  // (the first pose sizes the workspace)
+      const PoseStatus s = mech::close_loops(m, task, d);
+      test::alloc::armed = false;
+      ++poses;
+      mech::PoseData c;
+      mech::reset_to_home(m, c);
+      const PoseStatus sc = mech::close_loops(m, task, c);
+      ASSERT_EQ(s, sc) << GetParam() << " row over " << m.task[a].name << ", pose " << j << ": " << d.message << " / "
+                       << c.message;
+      if (std::abs(u) <= 1) {
+        ++inside;
+        one_walk += d.walks == 1 ? 1 : 0;
+      }
+      if (s != PoseStatus::ok) continue;
+      ++ok;
+      allocs += test::alloc::count.load();
+      for (std::size_t i = 0; i < d.q.size(); ++i)
+        for (std::size_t k = 0; k < d.q[i].size(); ++k)
+          ASSERT_NEAR(d.q[i][k], c.q[i][k], 1e-9) << GetParam() << " row over " << m.task[a].name << ", pose " << j;
+    }
+  }
+  std::printf("%-10s %d poses on %zu rows, %d ok; within the ranges %d, %d closed with one walk (%.1f %%)\n",
+              GetParam().c_str(), poses, axes.size(), ok, inside, one_walk, 100.0 * one_walk / inside);
+  EXPECT_EQ(allocs, 0);
+  EXPECT_GE(one_walk, 0.85 * inside);
+}
+
 INSTANTIATE_TEST_SUITE_P(Gallery, GenericGolden, testing::ValuesIn(kGallery),
                          [](const testing::TestParamInfo<std::string>& i) {
                            std::string s = i.param;
