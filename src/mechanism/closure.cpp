@@ -377,7 +377,8 @@ void update_linearisation(const Machine& m, PoseData& d, Work& w) {
 bool newton(const Machine& m, PoseData& d, Work& w, const ClosureOptions& opt) {
   double r = linearise(m, d, w);
   const double r0 = std::max(r, opt.tolerance);
-  double r_prev = r;
+  double r_prev = r, best = r;
+  int since_best = 0;  // iterations since the residual last fell below 0.9 of its best
   for (int it = 0; it < opt.max_iterations; ++it) {
     if (!std::isfinite(r)) return false;
     if (r < opt.tolerance) return true;
@@ -395,6 +396,15 @@ bool newton(const Machine& m, PoseData& d, Work& w, const ClosureOptions& opt) {
     r = linearise(m, d, w);
     if (!(r < 1e3 * r0)) return false;             // diverging
     if (it >= 8 && r > 0.9 * r_prev) return false;  // stalled: no solution nearby
+    // wandering: three iterations without a residual below 0.9 of the best so far (a step
+    // beyond the workspace's edge, where Gauss-Newton oscillates about the least-squares
+    // residual; quadratic or even linear convergence at a rate below 0.9 never trips it)
+    if (r < 0.9 * best) {
+      best = r;
+      since_best = 0;
+    } else if (++since_best >= 3) {
+      return false;
+    }
     r_prev = r;
   }
   return r < opt.tolerance;

@@ -453,6 +453,27 @@ TEST(Closure, OneWalkLinearisationEqualsTheWalk) {
   }
 }
 
+TEST(Closure, UnreachablePosesAreGivenUpInFewWalks) {
+  // A pose beyond the workspace costs the continuation's halvings down to its smallest step,
+  // each a Newton attempt that fails. An attempt beyond the edge wanders about the least-squares
+  // residual: it is given up after three iterations without a residual below 0.9 of its best
+  // (before: only after nine, when the last step gained less than 10 %). The bound is just above
+  // the walks measured (printed) for 20 poses of the 2-UPR-PRU out of its PRU link's reach.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto m = test::upr_pru();
+  int walks = 0;
+  for (int i = 0; i < 20; ++i) {
+    const std::vector<double> t = {20 * u(rng) * units::deg, 20 * u(rng) * units::deg, 700 + 100 * u(rng)};
+    mech::PoseData d;
+    mech::reset_to_home(m, d);
+    ASSERT_EQ(mech::close_loops(m, t, d), PoseStatus::unreachable) << d.message;
+    walks += d.walks;
+  }
+  std::printf("limb walks for 20 unreachable poses of the 2-UPR-PRU: %d\n", walks);
+  EXPECT_LE(walks, 2420);  // measured 2299 (3342 with the old stall test alone); 5 % above for rounding
+}
+
 TEST(Closure, ReferencePointMovesWithThePlatform) {
   // o is a point of the platform: its distances to the platform joints (the S centres) stay
   // those at home, whatever the pose
