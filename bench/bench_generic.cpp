@@ -130,6 +130,36 @@ void BM_PoseGenericVsiOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_PoseGenericVsiOnly);
 
+// A pose beyond the workspace, from home (as a map's row that starts outside it): the
+// continuation's halvings, each a failing Newton attempt. The 2-UPR-PRU's machine file, 20 poses
+// out of its PRU link's reach (z 650 to 840 mm), cycled; `walks` per pose as a counter.
+void BM_PoseGenericUnreachable(benchmark::State& st) {
+  const auto& m = machine().machine;
+  std::vector<std::vector<double>> tasks;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<double> t(3, 0.0);
+    t[static_cast<std::size_t>(m.task_index("beta"))] = (-20 + 2.0 * i) * units::deg;
+    t[static_cast<std::size_t>(m.task_index("gamma"))] = (15 - 1.5 * i) * units::deg;
+    t[static_cast<std::size_t>(m.task_index("z"))] = 650 + 10.0 * i;
+    tasks.push_back(t);
+  }
+  mechanism::PoseData d;
+  mechanism::reset_to_home(m, d);
+  const mechanism::PoseData home = d;
+  std::size_t j = 0;
+  long walks = 0, unreachable = 0;
+  for (auto _ : st) {
+    d = home;  // (same sizes: no allocation)
+    unreachable += mechanism::close_loops(m, tasks[j], d) == PoseStatus::unreachable ? 1 : 0;
+    walks += d.walks;
+    j = (j + 1) % tasks.size();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()));
+  st.counters["walks_per_pose"] = static_cast<double>(walks) / static_cast<double>(st.iterations());
+  st.counters["unreachable"] = static_cast<double>(unreachable) / static_cast<double>(st.iterations());
+}
+BENCHMARK(BM_PoseGenericUnreachable);
+
 // Every gallery machine: per pose along a map row over its first two task coordinates with a
 // range (the outer at 30 % of its range, the inner stepping over its range in 401 columns, every
 // other coordinate at the middle of its range), closure warm-started from the previous pose
@@ -259,6 +289,11 @@ int main(int argc, char** argv) {
   Collect rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   const auto kernel = rep.ns.find("BM_PoseKernel");
+  const auto unreachable = rep.ns.find("BM_PoseGenericUnreachable");
+  const auto row = rep.ns.find("BM_PoseGallery/2upr-pru");
+  if (unreachable != rep.ns.end() && row != rep.ns.end())
+    std::printf("\nAn unreachable pose of the 2-UPR-PRU file from home: %.0f ns, %.0fx a pose along a map row (%.0f ns)\n",
+                unreachable->second, unreachable->second / row->second, row->second);
   if (kernel != rep.ns.end()) {
     std::printf("\nPer pose along a map row, 1 thread, CPU time; baseline the dedicated 2-UPR-PRU kernel (%.0f ns, 12 "
                 "freedoms)\n",
