@@ -3,6 +3,7 @@
 #include "pkm/mechanism/chain.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <Eigen/SVD>
 #include <cmath>
 #include <fmt/format.h>
@@ -146,6 +147,28 @@ void limb_ranks(const Eigen::Ref<const Eigen::Matrix<double, 6, Eigen::Dynamic>>
 }
 
 namespace {
+/// LimbReach of limb L (`task`: which pose coordinates are task coordinates; p_home the platform
+/// origin at home).
+void limb_reach(const Limb& L, const std::array<bool, 6>& task, const Vec3& p_home, LimbReach& r) {
+  r = LimbReach{};
+  if (L.joints.empty()) return;
+  for (const auto& J : L.joints)
+    if (J.type != JointType::R && J.type != JointType::U && J.type != JointType::S) return;
+  r.whole_pose = std::all_of(task.begin(), task.end(), [](bool b) { return b; });
+  for (int k = 0; k < 3; ++k) r.axis[static_cast<std::size_t>(k)] = task[static_cast<std::size_t>(k)];
+  if (!r.whole_pose && !(r.axis[0] || r.axis[1] || r.axis[2])) return;
+  r.base = L.joints.front().at;
+  r.end_home = r.whole_pose ? L.joints.back().at : p_home;
+  auto link = [&](const Vec3& a, const Vec3& b) {
+    const double l = (b - a).norm();
+    r.sum += l;
+    r.longest = std::max(r.longest, l);
+  };
+  for (std::size_t j = 0; j + 1 < L.joints.size(); ++j) link(L.joints[j].at, L.joints[j + 1].at);
+  if (!r.whole_pose) link(L.joints.back().at, p_home);
+  r.bounded = std::isfinite(r.sum);
+}
+
 /// The ranks of every limb's joint twists at home (d.q at home), into w's limb layouts.
 void home_ranks(const Machine& m, const PoseData& d, PoseData::Work& w) {
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
@@ -240,6 +263,7 @@ void reset_to_home(const Machine& m, PoseData& d) {
   }
 
   home_ranks(m, d, *w);
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) limb_reach(m.limbs[i], task, w->p_home, w->limbs[i].reach);
 
   d.status = PoseStatus::ok;
   d.message.clear();

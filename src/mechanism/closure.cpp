@@ -624,6 +624,49 @@ double closure_tolerance(double tolerance, double scale) {
   return std::min(std::max(tolerance, 16 * eps * scale), 1e-13 * scale);
 }
 
+/// False (status unreachable, the message naming the limb) when a limb of R, U and S joints
+/// cannot span the target by its link lengths (LimbReach), beyond them by 1e-6 L: there no
+/// configuration closes its loop, and the continuation would only fail (its least-squares
+/// residual stays near that excess, far above boundary_singular()'s threshold). Nothing of the
+/// configuration is changed; no allocation unless the pose is refused.
+bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vector<double>& task) {
+  Vec6 target = d.pose;
+  for (std::size_t i = 0; i < task.size(); ++i)
+    if (m.task[i].pose_index >= 0) target(m.task[i].pose_index) = task[i];
+  const double slack = 1e-6 * w.L;
+  bool have_motion = false;
+  Mat3 Rm = Mat3::Identity();  // the platform's rotation from home at the target (whole pose)
+  for (std::size_t i = 0; i < m.limbs.size(); ++i) {
+    const LimbReach& r = w.limbs[i].reach;
+    if (!r.bounded) continue;
+    double dist = 0;
+    if (r.whole_pose) {
+      if (!have_motion) {
+        Rm = platform_rotation(m, target.tail<3>()) * w.R_home.transpose();
+        have_motion = true;
+      }
+      dist = (Vec3(target.head<3>() + Rm * (r.end_home - w.p_home)) - r.base).norm();
+    } else {
+      double s2 = 0;
+      for (int k = 0; k < 3; ++k)
+        if (r.axis[static_cast<std::size_t>(k)]) s2 += (target(k) - r.base(k)) * (target(k) - r.base(k));
+      dist = std::sqrt(s2);
+    }
+    const bool far = dist > r.sum + slack;
+    const bool near = r.whole_pose && dist < 2 * r.longest - r.sum - slack;
+    if (!far && !near) continue;
+    d.status = PoseStatus::unreachable;
+    d.message = fmt::format(
+        "pose {} is unreachable: the limbs cannot meet the platform (limb {} would have to span {}{:.6g} mm from "
+        "its joint {} to {}, {} its links {}, {:.6g} mm)",
+        task_text(m, task), m.limbs[i].name, r.whole_pose ? "" : "at least ", dist, m.limbs[i].joints.front().name,
+        r.whole_pose ? "its joint " + m.limbs[i].joints.back().name : std::string("the platform origin"),
+        far ? "more than" : "less than", far ? "reach" : "fold to", far ? r.sum : 2 * r.longest - r.sum);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 // long-function: the closure's one path in order (checks, predictor, continuation with step
@@ -644,6 +687,11 @@ PoseStatus close_loops(const Machine& m, const std::vector<double>& task, PoseDa
   d.walks = 0;
   for (std::size_t i = 0; i < task.size(); ++i)
     if (m.task[i].head_joint >= 0) d.head[static_cast<std::size_t>(m.task[i].head_joint)] = task[i];
+
+  if (opt.reach_check && !within_reach(m, d, w, task)) {
+    w.solved = false;
+    return d.status;
+  }
 
   load_theta(m, d, w);
   for (std::size_t i = 0; i < task.size(); ++i)

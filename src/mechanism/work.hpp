@@ -195,6 +195,22 @@ struct WrenchBasis {
   bool actuation_ok = true;  ///< false when the actuated twist lies in the span of the passive ones
 };
 
+/// A necessary condition for a limb to reach a pose, from its rigid links alone (a limb of R, U
+/// and S joints only: each joint's point is fixed in both bodies beside it, so the distances
+/// between consecutive points are constant, and the chain spans at most their sum and at least
+/// the longest minus the others): computed once by reset_to_home(). With every pose coordinate
+/// a task coordinate, the chain runs from the first joint's point to the last's (carried by the
+/// platform); otherwise to the platform origin, along the task coordinates among x, y, z only
+/// (a projection spans no more than the chain), and only the upper bound holds.
+struct LimbReach {
+  bool bounded = false;       ///< R, U, S joints only, and something to compare
+  bool whole_pose = false;    ///< the end is the last joint's point (every pose coordinate known)
+  Vec3 base = Vec3::Zero();   ///< the first joint's point (mm, B)
+  Vec3 end_home = Vec3::Zero();  ///< the chain's end at home (mm, B)
+  std::array<bool, 3> axis{};    ///< the components of the end compared (x, y, z known)
+  double longest = 0, sum = 0;   ///< the links' lengths (mm)
+};
+
 /// Per-limb layout and home ranks.
 struct LimbLayout {
   int offset = 0;         ///< first freedom in the flat joint vector
@@ -204,6 +220,7 @@ struct LimbLayout {
   int actuated_col = -1;  ///< freedom index (within the limb) of the actuated joint, or -1
   int rank_all = 0;       ///< rank of all joint twists at home
   int rank_passive = 0;   ///< rank of the passive twists at home
+  LimbReach reach;
 };
 
 /// Ranks of limb i's twists (all, and without the actuated freedom) at the current

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <array>
 #include <string>
 
@@ -49,6 +50,55 @@ TEST(Status, LimbAtFullStretchIsSingularNotUnreachable) {
   EXPECT_EQ(close(m, {0, -100.5, 0}, d), PoseStatus::unreachable) << d.message;
   EXPECT_TRUE(contains(d.message, "cannot meet the platform")) << d.message;
   EXPECT_EQ(close(m, {0, -99.5, 0}, d), PoseStatus::ok) << d.message;
+}
+
+TEST(Status, ReachCheckRefusesOnlyWhatTheContinuationRefuses) {
+  // A limb of R, U and S joints spans at most the sum of its link lengths (and, when the pose is
+  // known whole, at least the longest minus the others): a pose beyond is unreachable at once,
+  // without the continuation (ClosureOptions::reach_check). On random poses over and beyond the
+  // ranges of a 6-RUS (every pose coordinate a task coordinate: both bounds, between the first
+  // and the last joint) and of two 3-RRR files (x, y only: the upper bound, to the platform
+  // origin), every status with the check equals the one without, and the check refuses most of
+  // the unreachable poses with no walk of the limbs. Bounds just below the counts measured
+  // (printed).
+  struct Case {
+    std::string file;
+    int refused_min;  // measured, less a margin of rounding near the slack
+  };
+  // measured: 94 of 99 unreachable poses, 229 of 268, 102 of 166
+  const Case cases[3] = {{kData + "/6rus.yaml", 92},
+                         {kData + "/3rrr.yaml", 227},
+                         {std::string(PKM_SOURCE_DIR) + "/machines/3-rrr.yaml", 100}};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& c : cases) {
+    const auto m = io::load_format1(c.file);
+    mech::ClosureOptions no_check;
+    no_check.reach_check = false;
+    int unreachable = 0, refused = 0, poses = 0;
+    for (int i = 0; i < 300; ++i) {
+      std::vector<double> t;
+      for (const auto& tc : m.task) {
+        const double mid = 0.5 * (tc.min + tc.max), half = 0.5 * (tc.max - tc.min);
+        t.push_back(mid + 4 * half * u(rng));  // up to twice the range beyond each end
+      }
+      mech::PoseData a, b;
+      mech::reset_to_home(m, a);
+      mech::reset_to_home(m, b);
+      const PoseStatus sa = mech::close_loops(m, t, a), sb = mech::close_loops(m, t, b, no_check);
+      ++poses;
+      ASSERT_EQ(sa, sb) << m.name << " pose " << i << ": " << a.message << " / " << b.message;
+      if (sa != PoseStatus::unreachable) continue;
+      ++unreachable;
+      if (a.walks == 0) {
+        ++refused;
+        EXPECT_TRUE(contains(a.message, "cannot meet the platform (limb ")) << a.message;
+      }
+    }
+    std::printf("%-28s %d poses, %d unreachable, %d of them refused by the reach check\n", m.name.c_str(), poses,
+                unreachable, refused);
+    EXPECT_GE(refused, c.refused_min) << m.name;
+  }
 }
 
 TEST(Status, JointOutsideItsLimitsIsLimit) {

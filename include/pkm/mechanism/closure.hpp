@@ -19,6 +19,10 @@ struct ClosureOptions {
   /// 1e-11 mm itself between about 100 mm and 2.8 m and relative outside (a machine of any scale)
   double tolerance = 1e-11;
   int max_halvings = 12;          ///< continuation step halvings before a pose is unreachable
+  /// a pose that a limb of R, U and S joints cannot span by its link lengths (beyond them by
+  /// 1e-6 of the machine length) is unreachable at once, without the continuation (the same
+  /// status: the loops cannot close there); false: the continuation decides every pose
+  bool reach_check = true;
 };
 
 /// Solves the loop closure for the task coordinates `task` (internal units, Machine::task
