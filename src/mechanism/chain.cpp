@@ -3,8 +3,8 @@
 #include "pkm/mechanism/chain.hpp"
 
 #include <Eigen/Cholesky>
-#include <algorithm>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 

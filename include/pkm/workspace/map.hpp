@@ -25,16 +25,16 @@ struct Map2D {
 /// Called now and then with (rows done, rows in all), from one thread.
 using Progress = std::function<void(std::size_t, std::size_t)>;
 
+/// Sizes map.value (0) and map.status (ok) for outer.size() x inner.size() poses, on huge pages
+/// where the system offers them (fewer page faults on a large map).
+void size_map(Map2D& map);
+
 /// Evaluates a map row by row on all cores (OpenMP), for kernels that compute a whole row at
 /// once (several columns per instruction): `eval_row(outer, Row&, double* value, PoseStatus*
 /// status)` fills the row's inner.size() values and statuses (value NaN unless the status is ok
 /// or ill_conditioned). Each thread owns one Row (its scratch), so the per-pose work does not
 /// allocate. Polls pkm::interrupt_requested() once per row: once set, the remaining rows are
 /// skipped and Interrupted is thrown after the threads join.
-/// Sizes map.value (0) and map.status (ok) for outer.size() x inner.size() poses, on huge pages
-/// where the system offers them (fewer page faults on a large map).
-void size_map(Map2D& map);
-
 template <class Row, class EvalRow>
 void sweep_whole_rows(Map2D& map, const EvalRow& eval_row, const Progress& progress = {}) {
   const std::size_t nr = map.outer.size(), nc = map.inner.size();
