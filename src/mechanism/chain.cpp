@@ -151,20 +151,41 @@ namespace {
 /// origin at home).
 void limb_reach(const Limb& L, const std::array<bool, 6>& task, const Vec3& p_home, LimbReach& r) {
   r = LimbReach{};
-  if (L.joints.empty()) return;
-  for (const auto& J : L.joints)
-    if (J.type != JointType::R && J.type != JointType::U && J.type != JointType::S) return;
+  std::size_t first = 0;
+  while (first < L.joints.size() && L.joints[first].type == JointType::P) ++first;
+  if (first == L.joints.size()) return;
+  for (std::size_t j = first; j < L.joints.size(); ++j)
+    if (L.joints[j].type != JointType::R && L.joints[j].type != JointType::U && L.joints[j].type != JointType::S)
+      return;
   r.whole_pose = std::all_of(task.begin(), task.end(), [](bool b) { return b; });
-  for (int k = 0; k < 3; ++k) r.axis[static_cast<std::size_t>(k)] = task[static_cast<std::size_t>(k)];
-  if (!r.whole_pose && !(r.axis[0] || r.axis[1] || r.axis[2])) return;
-  r.base = L.joints.front().at;
+  int compared = r.whole_pose ? 3 : 0;
+  for (int k = 0; k < 3; ++k) {
+    r.axis[static_cast<std::size_t>(k)] = task[static_cast<std::size_t>(k)];
+    if (!r.whole_pose && task[static_cast<std::size_t>(k)]) ++compared;
+  }
+  if (compared == 0) return;
+  // the slides' axes as compared (projected on the known axes), made orthonormal: a direction
+  // kept when anything of it is left (a spurious one from rounding only widens the set, and
+  // so weakens the bound, never wrongly refuses)
+  for (std::size_t j = 0; j < first; ++j) {
+    Vec3 a = L.joints[j].axis;
+    if (!r.whole_pose)
+      for (int k = 0; k < 3; ++k)
+        if (!r.axis[static_cast<std::size_t>(k)]) a(k) = 0;
+    for (int q = 0; q < r.n_span; ++q) a -= r.span[static_cast<std::size_t>(q)].dot(a) * r.span[static_cast<std::size_t>(q)];
+    if (!(a.squaredNorm() > 0)) continue;
+    if (r.n_span + 1 >= compared) return;  // the slides cover everything compared: no bound
+    r.span[static_cast<std::size_t>(r.n_span++)] = a.normalized();
+  }
+  r.first = static_cast<int>(first);
+  r.base = L.joints[first].at;
   r.end_home = r.whole_pose ? L.joints.back().at : p_home;
   auto link = [&](const Vec3& a, const Vec3& b) {
     const double l = (b - a).norm();
     r.sum += l;
     r.longest = std::max(r.longest, l);
   };
-  for (std::size_t j = 0; j + 1 < L.joints.size(); ++j) link(L.joints[j].at, L.joints[j + 1].at);
+  for (std::size_t j = first; j + 1 < L.joints.size(); ++j) link(L.joints[j].at, L.joints[j + 1].at);
   if (!r.whole_pose) link(L.joints.back().at, p_home);
   r.bounded = std::isfinite(r.sum);
 }

@@ -625,10 +625,10 @@ double closure_tolerance(double tolerance, double scale) {
 }
 
 /// False (status unreachable, the message naming the limb) when a limb of R, U and S joints
-/// cannot span the target by its link lengths (LimbReach), beyond them by 1e-6 L: there no
-/// configuration closes its loop, and the continuation would only fail (its least-squares
-/// residual stays near that excess, far above boundary_singular()'s threshold). Nothing of the
-/// configuration is changed; no allocation unless the pose is refused.
+/// (after any slides at the base) cannot span the target by its link lengths (LimbReach), beyond
+/// them by 1e-6 L: there no configuration closes its loop, and the continuation would only fail
+/// (its least-squares residual stays near that excess, far above boundary_singular()'s
+/// threshold). Nothing of the configuration is changed; no allocation unless the pose is refused.
 bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vector<double>& task) {
   Vec6 target = d.pose;
   for (std::size_t i = 0; i < task.size(); ++i)
@@ -639,28 +639,32 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const LimbReach& r = w.limbs[i].reach;
     if (!r.bounded) continue;
-    double dist = 0;
+    Vec3 v;  // the chain's end less its first point (whole, or its known components)
     if (r.whole_pose) {
       if (!have_motion) {
         Rm = platform_rotation(m, target.tail<3>()) * w.R_home.transpose();
         have_motion = true;
       }
-      dist = (Vec3(target.head<3>() + Rm * (r.end_home - w.p_home)) - r.base).norm();
+      v = Vec3(target.head<3>() + Rm * (r.end_home - w.p_home)) - r.base;
     } else {
-      double s2 = 0;
-      for (int k = 0; k < 3; ++k)
-        if (r.axis[static_cast<std::size_t>(k)]) s2 += (target(k) - r.base(k)) * (target(k) - r.base(k));
-      dist = std::sqrt(s2);
+      for (int k = 0; k < 3; ++k) v(k) = r.axis[static_cast<std::size_t>(k)] ? target(k) - r.base(k) : 0.0;
     }
+    // from the line or plane the chain's first point slides on (the nearest of its points)
+    for (int q = 0; q < r.n_span; ++q) v -= r.span[static_cast<std::size_t>(q)].dot(v) * r.span[static_cast<std::size_t>(q)];
+    const double dist = v.norm();
     const bool far = dist > r.sum + slack;
-    const bool near = r.whole_pose && dist < 2 * r.longest - r.sum - slack;
+    const bool near = r.whole_pose && r.first == 0 && dist < 2 * r.longest - r.sum - slack;
     if (!far && !near) continue;
     d.status = PoseStatus::unreachable;
+    const auto& joints = m.limbs[i].joints;
+    const auto& J0 = joints[static_cast<std::size_t>(r.first)];
+    const std::string from = r.first == 0 ? "its joint " + J0.name
+                                          : fmt::format("the {} its joint {} slides {}", r.n_span == 2 ? "plane" : "line", J0.name, r.n_span == 2 ? "in" : "along");
     d.message = fmt::format(
         "pose {} is unreachable: the limbs cannot meet the platform (limb {} would have to span {}{:.6g} mm from "
-        "its joint {} to {}, {} its links {}, {:.6g} mm)",
-        task_text(m, task), m.limbs[i].name, r.whole_pose ? "" : "at least ", dist, m.limbs[i].joints.front().name,
-        r.whole_pose ? "its joint " + m.limbs[i].joints.back().name : std::string("the platform origin"),
+        "{} to {}, {} its links {}, {:.6g} mm)",
+        task_text(m, task), m.limbs[i].name, r.whole_pose ? "" : "at least ", dist, from,
+        r.whole_pose ? "its joint " + joints.back().name : std::string("the platform origin"),
         far ? "more than" : "less than", far ? "reach" : "fold to", far ? r.sum : 2 * r.longest - r.sum);
     return false;
   }

@@ -196,18 +196,25 @@ struct WrenchBasis {
 };
 
 /// A necessary condition for a limb to reach a pose, from its rigid links alone (a limb of R, U
-/// and S joints only: each joint's point is fixed in both bodies beside it, so the distances
-/// between consecutive points are constant, and the chain spans at most their sum and at least
-/// the longest minus the others): computed once by reset_to_home(). With every pose coordinate
-/// a task coordinate, the chain runs from the first joint's point to the last's (carried by the
-/// platform); otherwise to the platform origin, along the task coordinates among x, y, z only
-/// (a projection spans no more than the chain), and only the upper bound holds.
+/// and S joints, after any number of P joints at the base: each such joint's point is fixed in
+/// both bodies beside it, so the distances between consecutive points are constant, and the
+/// chain spans at most their sum and at least the longest minus the others; the slides before
+/// it, their axes fixed in B, move its first point anywhere on a line or plane, their travel
+/// taken as unbounded so that a pose beyond their limits keeps its status `limit`): computed once
+/// by reset_to_home(). With every pose coordinate a task coordinate, the chain runs from the
+/// first rotary joint's point to the last joint's (carried by the platform); otherwise to the
+/// platform origin, along the task coordinates among x, y, z only (a projection spans no more
+/// than the chain), and only the upper bound holds. With slides, the distance is from the line
+/// or plane of the first point (projected likewise), and only the upper bound holds.
 struct LimbReach {
-  bool bounded = false;       ///< R, U, S joints only, and something to compare
+  bool bounded = false;       ///< P joints then R, U, S joints only, and something to compare
   bool whole_pose = false;    ///< the end is the last joint's point (every pose coordinate known)
-  Vec3 base = Vec3::Zero();   ///< the first joint's point (mm, B)
+  int first = 0;              ///< the first joint of the rigid chain (the number of slides before it)
+  Vec3 base = Vec3::Zero();   ///< that joint's point at home (mm, B)
   Vec3 end_home = Vec3::Zero();  ///< the chain's end at home (mm, B)
   std::array<bool, 3> axis{};    ///< the components of the end compared (x, y, z known)
+  std::array<Vec3, 2> span{};    ///< orthonormal directions the base point slides along, as compared
+  int n_span = 0;                ///< how many (0 without slides, or slides normal to what is compared)
   double longest = 0, sum = 0;   ///< the links' lengths (mm)
 };
 

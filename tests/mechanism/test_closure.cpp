@@ -467,7 +467,9 @@ TEST(Closure, UnreachablePosesAreGivenUpInFewWalks) {
     const std::vector<double> t = {20 * u(rng) * units::deg, 20 * u(rng) * units::deg, 700 + 100 * u(rng)};
     mech::PoseData d;
     mech::reset_to_home(m, d);
-    ASSERT_EQ(mech::close_loops(m, t, d), PoseStatus::unreachable) << d.message;
+    mech::ClosureOptions continuation;  // (the reach check refuses those above z = 722.5 mm at once)
+    continuation.reach_check = false;
+    ASSERT_EQ(mech::close_loops(m, t, d, continuation), PoseStatus::unreachable) << d.message;
     walks += d.walks;
   }
   std::printf("limb walks for 20 unreachable poses of the 2-UPR-PRU: %d\n", walks);

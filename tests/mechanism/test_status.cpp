@@ -8,6 +8,8 @@
 #include <algorithm>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <random>
 #include <array>
@@ -55,20 +57,28 @@ TEST(Status, LimbAtFullStretchIsSingularNotUnreachable) {
 TEST(Status, ReachCheckRefusesOnlyWhatTheContinuationRefuses) {
   // A limb of R, U and S joints spans at most the sum of its link lengths (and, when the pose is
   // known whole, at least the longest minus the others): a pose beyond is unreachable at once,
-  // without the continuation (ClosureOptions::reach_check). On random poses over and beyond the
-  // ranges of a 6-RUS (every pose coordinate a task coordinate: both bounds, between the first
-  // and the last joint) and of two 3-RRR files (x, y only: the upper bound, to the platform
-  // origin), every status with the check equals the one without, and the check refuses most of
-  // the unreachable poses with no walk of the limbs. Bounds just below the counts measured
-  // (printed).
+  // without the continuation (ClosureOptions::reach_check). Slides at the base move the chain's
+  // first point on a line (or plane): the distance is then from that line. On random poses over
+  // and beyond the ranges, every status with the check equals the one without, and the check
+  // refuses many of the unreachable poses with no walk of the limbs:
+  // - a 6-RUS (every pose coordinate a task coordinate: both bounds, between the first and the
+  //   last joint) and two 3-RRR files (x, y only: the upper bound, to the platform origin);
+  // - slides: two 6-PUS (whole pose: from the rail to the S centre), the 3PTT-2R (x, y, z known,
+  //   from the rail to the platform origin), the 2-UPR-PRU (z only, its PRU limb) and the 3-PRS
+  //   (z only along vertical rails: no bound, nothing refused).
+  // Bounds just below the counts measured (printed).
   struct Case {
     std::string file;
     int refused_min;  // measured, less a margin of rounding near the slack
+    int refused_max;
   };
-  // measured: 94 of 99 unreachable poses, 229 of 268, 102 of 166
-  const Case cases[3] = {{kData + "/6rus.yaml", 92},
-                         {kData + "/3rrr.yaml", 227},
-                         {std::string(PKM_SOURCE_DIR) + "/machines/3-rrr.yaml", 100}};
+  const std::string g = std::string(PKM_SOURCE_DIR) + "/machines/";
+  // measured: 94 of 99 unreachable poses, 229 of 268, 102 of 166; slides: 117 of 117, 107 of 107, 228 of 238, 0 of 158
+  // (the 2-UPR-PRU's PRU limb refuses only beyond z = 722.5 mm, above these poses), 0 of 4
+  const Case cases[] = {{kData + "/6rus.yaml", 92, 300},     {kData + "/3rrr.yaml", 227, 300},
+                        {g + "3-rrr.yaml", 100, 300},        {g + "hexaglide.yaml", 115, 300},
+                        {kData + "/hexaglide_6pus.yaml", 105, 300}, {g + "3ptt-2r.yaml", 225, 300},
+                        {g + "2upr-pru.yaml", 0, 300},       {g + "3-prs.yaml", 0, 0}};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   for (const auto& c : cases) {
@@ -98,7 +108,49 @@ TEST(Status, ReachCheckRefusesOnlyWhatTheContinuationRefuses) {
     std::printf("%-28s %d poses, %d unreachable, %d of them refused by the reach check\n", m.name.c_str(), poses,
                 unreachable, refused);
     EXPECT_GE(refused, c.refused_min) << m.name;
+    EXPECT_LE(refused, c.refused_max) << m.name;
   }
+}
+
+TEST(Status, ReachCheckWithSlidesNamesTheLineOrPlane) {
+  // The distance is from the line (one slide at the base) or plane (two) on which the chain's
+  // first point moves, to the chain's end, as the geometry gives it.
+  auto refused = [](const mech::Machine& m, const std::vector<double>& t, mech::PoseData& d) {
+    EXPECT_EQ(close(m, t, d), PoseStatus::unreachable) << d.message;
+    EXPECT_EQ(d.walks, 0) << d.message;
+    return d.message;
+  };
+  mech::PoseData d;
+  // a 6-PUS: leg1's rail is the line y = -300, z = 0 mm along x; its S centre at the pose
+  // (0, 0, 750 mm, no rotation) is (-26.05, -147.72, 750) mm; its leg is 485.478 mm long
+  const auto hexa = io::load_format1(kData + "/hexaglide_6pus.yaml");
+  const std::string far = fmt::format("{:.6g}", std::hypot(-147.721162952 + 300, 750.0));
+  std::string msg = refused(hexa, {0, 0, 750, 0, 0, 0}, d);
+  EXPECT_TRUE(contains(msg, "limb leg1 would have to span " + far +
+                                " mm from the line its joint U1 slides along to its joint S1, more than its links "
+                                "reach, 485.478 mm"))
+      << msg;
+  // z = 400 mm (home 350): within the legs' reach, the check lets it through
+  EXPECT_NE(close(hexa, {0, 0, 400, 0, 0, 0}, d), PoseStatus::unreachable) << d.message;
+  // a second slide along y under leg1's Hooke joint: the plane z = 0
+  std::ifstream in(kData + "/hexaglide_6pus.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string u1 = "      - {name: U1, type: U,";
+  ASSERT_NE(text.find(u1), std::string::npos);
+  text.replace(text.find(u1), 0, "      - {name: Q1, type: P, axis: [0, 1, 0]}\n");
+  const auto plane = io::parse_format1(text, "6-PUS with an XY slide");
+  msg = refused(plane, {0, 0, 750, 0, 0, 0}, d);
+  EXPECT_TRUE(contains(msg, "limb leg1 would have to span 750 mm from the plane its joint U1 slides in to its "
+                            "joint S1"))
+      << msg;
+  // the 2-UPR-PRU: z only is known; the PRU limb's rail (z = 0) is at most its link (550 mm)
+  // and the platform's A3 (172.5 mm) from the platform origin
+  msg = refused(gallery("2upr-pru"), {0, 0, 800}, d);
+  EXPECT_TRUE(contains(msg, "limb pru would have to span at least 800 mm from the line its joint R3 slides along to "
+                            "the platform origin, more than its links reach, 722.5 mm"))
+      << msg;
+  EXPECT_EQ(close(gallery("2upr-pru"), {0, 0, 700}, d), PoseStatus::unreachable) << d.message;
+  EXPECT_GT(d.walks, 0) << "within the bound: the continuation decides";
 }
 
 TEST(Status, JointOutsideItsLimitsIsLimit) {
