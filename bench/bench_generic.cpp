@@ -9,6 +9,7 @@
 //   build/bin/bench_generic --benchmark_filter=Pose --benchmark_repetitions=5   # medians in the table
 //   bash bench/compare_generic.sh build           # pkm vsi-map 401 x 401 end to end, both ways
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdio>
@@ -130,19 +131,37 @@ void BM_PoseGenericVsiOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_PoseGenericVsiOnly);
 
-// A pose beyond the workspace, from home (as a map's row that starts outside it): the
-// continuation's halvings, each a failing Newton attempt. The 2-UPR-PRU's machine file, 20 poses
-// out of its PRU link's reach (z 650 to 840 mm), cycled; `walks` per pose as a counter.
-void BM_PoseGenericUnreachable(benchmark::State& st) {
-  const auto& m = machine().machine;
+// A pose beyond the workspace, from home (as a map's row that starts outside it), cycling over
+// 20 such poses; `walks` per pose as a counter. With the reach check (what a map pays) and
+// without it, the continuation's halvings, each a failing Newton attempt (the baseline):
+// - the 2-UPR-PRU's machine file, 20 poses out of its PRU link's reach (z 650 to 840 mm); its
+//   rail bound (z above 722.5 mm) refuses 12 of them;
+// - the gallery Hexaglide, 20 poses above its legs' reach from the rails (z 800 to 1180 mm,
+//   tilted up to 9.5 deg), all refused by the bound.
+std::vector<std::vector<double>> unreachable_poses(const mechanism::Machine& m, bool hexaglide) {
   std::vector<std::vector<double>> tasks;
   for (int i = 0; i < 20; ++i) {
-    std::vector<double> t(3, 0.0);
-    t[static_cast<std::size_t>(m.task_index("beta"))] = (-20 + 2.0 * i) * units::deg;
-    t[static_cast<std::size_t>(m.task_index("gamma"))] = (15 - 1.5 * i) * units::deg;
-    t[static_cast<std::size_t>(m.task_index("z"))] = 650 + 10.0 * i;
+    std::vector<double> t(m.task.size(), 0.0);
+    auto set = [&](const char* name, double v) { t[static_cast<std::size_t>(m.task_index(name))] = v; };
+    if (hexaglide) {
+      set("z", 800 + 20.0 * i);
+      set("a", (-9.5 + 1.0 * i) * units::deg);
+      set("x", -100 + 10.0 * i);
+    } else {
+      set("beta", (-20 + 2.0 * i) * units::deg);
+      set("gamma", (15 - 1.5 * i) * units::deg);
+      set("z", 650 + 10.0 * i);
+    }
     tasks.push_back(t);
   }
+  return tasks;
+}
+
+void BM_PoseGenericUnreachable(benchmark::State& st, const std::string& name, bool reach_check) {
+  const auto m = name == "2upr-pru" ? machine().machine : machines::resolve(name).machine;
+  const auto tasks = unreachable_poses(m, name == "hexaglide");
+  mechanism::ClosureOptions opt;
+  opt.reach_check = reach_check;
   mechanism::PoseData d;
   mechanism::reset_to_home(m, d);
   const mechanism::PoseData home = d;
@@ -150,7 +169,7 @@ void BM_PoseGenericUnreachable(benchmark::State& st) {
   long walks = 0, unreachable = 0;
   for (auto _ : st) {
     d = home;  // (same sizes: no allocation)
-    unreachable += mechanism::close_loops(m, tasks[j], d) == PoseStatus::unreachable ? 1 : 0;
+    unreachable += mechanism::close_loops(m, tasks[j], d, opt) == PoseStatus::unreachable ? 1 : 0;
     walks += d.walks;
     j = (j + 1) % tasks.size();
   }
@@ -158,7 +177,10 @@ void BM_PoseGenericUnreachable(benchmark::State& st) {
   st.counters["walks_per_pose"] = static_cast<double>(walks) / static_cast<double>(st.iterations());
   st.counters["unreachable"] = static_cast<double>(unreachable) / static_cast<double>(st.iterations());
 }
-BENCHMARK(BM_PoseGenericUnreachable);
+BENCHMARK_CAPTURE(BM_PoseGenericUnreachable, 2upr-pru, std::string("2upr-pru"), true);
+BENCHMARK_CAPTURE(BM_PoseGenericUnreachable, 2upr-pru_continuation, std::string("2upr-pru"), false);
+BENCHMARK_CAPTURE(BM_PoseGenericUnreachable, hexaglide, std::string("hexaglide"), true);
+BENCHMARK_CAPTURE(BM_PoseGenericUnreachable, hexaglide_continuation, std::string("hexaglide"), false);
 
 // Every gallery machine: per pose along a map row over its first two task coordinates with a
 // range (the outer at 30 % of its range, the inner stepping over its range in 401 columns, every
@@ -289,11 +311,18 @@ int main(int argc, char** argv) {
   Collect rep;
   benchmark::RunSpecifiedBenchmarks(&rep);
   const auto kernel = rep.ns.find("BM_PoseKernel");
-  const auto unreachable = rep.ns.find("BM_PoseGenericUnreachable");
   const auto row = rep.ns.find("BM_PoseGallery/2upr-pru");
-  if (unreachable != rep.ns.end() && row != rep.ns.end())
-    std::printf("\nAn unreachable pose of the 2-UPR-PRU file from home: %.0f ns, %.0fx a pose along a map row (%.0f ns)\n",
-                unreachable->second, unreachable->second / row->second, row->second);
+  for (const char* name : {"2upr-pru", "hexaglide"}) {
+    const auto with = rep.ns.find(fmt::format("BM_PoseGenericUnreachable/{}", name));
+    const auto without = rep.ns.find(fmt::format("BM_PoseGenericUnreachable/{}_continuation", name));
+    if (with == rep.ns.end() || without == rep.ns.end()) continue;
+    std::printf("\nAn unreachable pose of the %s file from home: %.0f ns with the reach check, %.0f ns without "
+                "(the continuation alone): %.1fx",
+                name, with->second, without->second, without->second / with->second);
+    if (row != rep.ns.end() && std::string(name) == "2upr-pru")
+      std::printf("; %.0fx a pose along a map row (%.0f ns)", with->second / row->second, row->second);
+    std::printf("\n");
+  }
   if (kernel != rep.ns.end()) {
     std::printf("\nPer pose along a map row, 1 thread, CPU time; baseline the dedicated 2-UPR-PRU kernel (%.0f ns, 12 "
                 "freedoms)\n",
