@@ -25,12 +25,12 @@ void validate(const mechanism::Machine& m, const VsiMapRequest& req) {
   require(req.W_o.allFinite() && req.W_o.squaredNorm() > 0, "vsi map: the wrench must be finite and non-zero");
 }
 
-/// Per-thread state of a row: the solver data and the last converged configuration (the warm
-/// start of the next column; a failed pose restarts from it).
+/// Per-thread state of a row: the solver data and the last configuration whose loops closed (the
+/// warm start of the next column; a failed pose restarts from it).
 struct RowState {
   mechanism::PoseData d, last, home;
   std::vector<double> task;
-  bool have_last = false;
+  bool any_closed = false;  ///< some column's loops closed in this row (last is not home)
 };
 
 /// Moves `to` to the configuration of `from` and nothing else: `to` keeps its own solver memory
@@ -64,24 +64,31 @@ Map2D vsi_map_generic(const mechanism::Machine& m, const VsiMapRequest& req, con
         // every row starts from home, so rows do not depend on the order threads take them
         keep(r.home, r.d);
         keep(r.home, r.last);
+        r.any_closed = false;
         r.task = req.task;
         r.task[static_cast<std::size_t>(req.outer)] = outer_value;
       },
       [&](RowState& r, std::size_t j, double& kappa) {
         r.task[static_cast<std::size_t>(req.inner)] = map.inner[j];
         PoseStatus s = mechanism::close_loops(m, r.task, r.d);
-        if (s != PoseStatus::ok) {
-          // a warm start next to a singular or unreachable neighbour can fail where the path
-          // from home does not: retry from home before reporting the pose (a single pose of
-          // `pkm stiffness` always starts from home)
+        // a warm start next to a singular or unreachable neighbour can fail where the path from
+        // home does not, and one that closes the loops outside the joint limits may do so where
+        // the path from home stops at a singularity: every pose that is not ok is tried again from
+        // home and reported as the cold solve finds it (a single pose of `pkm stiffness` always
+        // starts from home), except when its start was home already (nothing has closed in this
+        // row yet): the retry would repeat the same computation.
+        if (s != PoseStatus::ok && r.any_closed) {
           keep(r.home, r.d);
           s = mechanism::close_loops(m, r.task, r.d);
         }
-        if (s != PoseStatus::ok) {
+        // the loops closed (ok, or outside the limits from home): the next pose's warm start
+        if (s == PoseStatus::ok || s == PoseStatus::limit) {
+          keep(r.d, r.last);
+          r.any_closed = true;
+        } else {
           keep(r.last, r.d);
-          return s;
         }
-        keep(r.d, r.last);
+        if (s != PoseStatus::ok) return s;
         return mechanism::vsi(m, r.d, req.W_o, kappa);  // allocation-free
       },
       progress);
