@@ -172,7 +172,8 @@ void limb_reach(const Limb& L, const std::array<bool, 6>& task, const Vec3& p_ho
     if (!r.whole_pose)
       for (int k = 0; k < 3; ++k)
         if (!r.axis[static_cast<std::size_t>(k)]) a(k) = 0;
-    for (int q = 0; q < r.n_span; ++q) a -= r.span[static_cast<std::size_t>(q)].dot(a) * r.span[static_cast<std::size_t>(q)];
+    for (int q = 0; q < r.n_span; ++q)
+      a -= r.span[static_cast<std::size_t>(q)].dot(a) * r.span[static_cast<std::size_t>(q)];
     if (!(a.squaredNorm() > 0)) continue;
     if (r.n_span + 1 >= compared) return;  // the slides cover everything compared: no bound
     r.span[static_cast<std::size_t>(r.n_span++)] = a.normalized();

@@ -650,7 +650,8 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
       for (int k = 0; k < 3; ++k) v(k) = r.axis[static_cast<std::size_t>(k)] ? target(k) - r.base(k) : 0.0;
     }
     // from the line or plane the chain's first point slides on (the nearest of its points)
-    for (int q = 0; q < r.n_span; ++q) v -= r.span[static_cast<std::size_t>(q)].dot(v) * r.span[static_cast<std::size_t>(q)];
+    for (int q = 0; q < r.n_span; ++q)
+      v -= r.span[static_cast<std::size_t>(q)].dot(v) * r.span[static_cast<std::size_t>(q)];
     const double dist = v.norm();
     const bool far = dist > r.sum + slack;
     const bool near = r.whole_pose && r.first == 0 && dist < 2 * r.longest - r.sum - slack;
@@ -658,8 +659,10 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
     d.status = PoseStatus::unreachable;
     const auto& joints = m.limbs[i].joints;
     const auto& J0 = joints[static_cast<std::size_t>(r.first)];
-    const std::string from = r.first == 0 ? "its joint " + J0.name
-                                          : fmt::format("the {} its joint {} slides {}", r.n_span == 2 ? "plane" : "line", J0.name, r.n_span == 2 ? "in" : "along");
+    const std::string from = r.first == 0
+                                 ? "its joint " + J0.name
+                                 : fmt::format("the {} its joint {} slides {}", r.n_span == 2 ? "plane" : "line",
+                                               J0.name, r.n_span == 2 ? "in" : "along");
     d.message = fmt::format(
         "pose {} is unreachable: the limbs cannot meet the platform (limb {} would have to span {}{:.6g} mm from "
         "{} to {}, {} its links {}, {:.6g} mm)",

@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <numbers>
 #include <random>
-#include <array>
 #include <string>
 
 #include "pkm/core/units.hpp"
@@ -73,12 +72,17 @@ TEST(Status, ReachCheckRefusesOnlyWhatTheContinuationRefuses) {
     int refused_max;
   };
   const std::string g = std::string(PKM_SOURCE_DIR) + "/machines/";
-  // measured: 94 of 99 unreachable poses, 229 of 268, 102 of 166; slides: 117 of 117, 107 of 107, 228 of 238, 0 of 158
-  // (the 2-UPR-PRU's PRU limb refuses only beyond z = 722.5 mm, above these poses), 0 of 4
-  const Case cases[] = {{kData + "/6rus.yaml", 92, 300},     {kData + "/3rrr.yaml", 227, 300},
-                        {g + "3-rrr.yaml", 100, 300},        {g + "hexaglide.yaml", 115, 300},
-                        {kData + "/hexaglide_6pus.yaml", 105, 300}, {g + "3ptt-2r.yaml", 225, 300},
-                        {g + "2upr-pru.yaml", 0, 300},       {g + "3-prs.yaml", 0, 0}};
+  // measured: 94 of 99 unreachable poses, 229 of 268, 102 of 166; slides: 117 of 117, 107 of
+  // 107, 228 of 238, 0 of 158 (the 2-UPR-PRU's PRU limb refuses only beyond z = 722.5 mm, above
+  // these poses), 0 of 4
+  const Case cases[] = {{kData + "/6rus.yaml", 92, 300},
+                        {kData + "/3rrr.yaml", 227, 300},
+                        {g + "3-rrr.yaml", 100, 300},
+                        {g + "hexaglide.yaml", 115, 300},
+                        {kData + "/hexaglide_6pus.yaml", 105, 300},
+                        {g + "3ptt-2r.yaml", 225, 300},
+                        {g + "2upr-pru.yaml", 0, 300},
+                        {g + "3-prs.yaml", 0, 0}};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   for (const auto& c : cases) {
@@ -140,14 +144,16 @@ TEST(Status, ReachCheckWithSlidesNamesTheLineOrPlane) {
   text.replace(text.find(u1), 0, "      - {name: Q1, type: P, axis: [0, 1, 0]}\n");
   const auto plane = io::parse_format1(text, "6-PUS with an XY slide");
   msg = refused(plane, {0, 0, 750, 0, 0, 0}, d);
-  EXPECT_TRUE(contains(msg, "limb leg1 would have to span 750 mm from the plane its joint U1 slides in to its "
-                            "joint S1"))
+  EXPECT_TRUE(contains(msg,
+                       "limb leg1 would have to span 750 mm from the plane its joint U1 slides in to its "
+                       "joint S1"))
       << msg;
   // the 2-UPR-PRU: z only is known; the PRU limb's rail (z = 0) is at most its link (550 mm)
   // and the platform's A3 (172.5 mm) from the platform origin
   msg = refused(gallery("2upr-pru"), {0, 0, 800}, d);
-  EXPECT_TRUE(contains(msg, "limb pru would have to span at least 800 mm from the line its joint R3 slides along to "
-                            "the platform origin, more than its links reach, 722.5 mm"))
+  EXPECT_TRUE(contains(msg,
+                       "limb pru would have to span at least 800 mm from the line its joint R3 slides along to "
+                       "the platform origin, more than its links reach, 722.5 mm"))
       << msg;
   EXPECT_EQ(close(gallery("2upr-pru"), {0, 0, 700}, d), PoseStatus::unreachable) << d.message;
   EXPECT_GT(d.walks, 0) << "within the bound: the continuation decides";

@@ -112,17 +112,17 @@ TEST(MapStatus, BeyondTheRangesEveryStatusIsTheSinglePoses) {
   // tolerance can differ with the rounding of another build. (At three times the ranges, a row
   // of the 2-UPR-PRU can reach another assembly than the path from home: 4 of 625 poses there,
   // with the map's code before the change that brought this test as after it.)
-  const std::map<std::string, double> bound = {{"2upr-pru", 6e-11}, {"3ptt-2r", 1.2e-11}, {"exechon", 5e-13},
-                                               {"3-prs", 3.5e-13}};
+  const std::map<std::string, double> bound = {
+      {"2upr-pru", 6e-11}, {"3ptt-2r", 1.2e-11}, {"exechon", 5e-13}, {"3-prs", 3.5e-13}};
   std::size_t not_ok = 0;
   struct Case {
     std::string name;
     double ranges;  // the grid's width in ranges
     int n;          // points a side
   };
-  const Case cases[] = {{"2upr-pru", 2, 25}, {"3-prs", 2, 25},   {"3-rrr", 2, 25},    {"3ptt-2r", 2, 25},
-                        {"exechon", 2, 25},  {"hexaglide", 2, 25}, {"stewart", 2, 25}, {"tricept", 2, 25},
-                        {"3-prs", 10, 81}};
+  const Case cases[] = {{"2upr-pru", 2, 25}, {"3-prs", 2, 25},   {"3-rrr", 2, 25},
+                        {"3ptt-2r", 2, 25},  {"exechon", 2, 25}, {"hexaglide", 2, 25},
+                        {"stewart", 2, 25},  {"tricept", 2, 25}, {"3-prs", 10, 81}};
   std::size_t poses = 0;
   for (const auto& [name, ranges, n] : cases) {
     const auto m = io::load_format1(std::string(PKM_SOURCE_DIR) + "/machines/" + name + ".yaml");
