@@ -16,6 +16,7 @@
 #include "pkm/io/output.hpp"
 #include "pkm/mechanism/chain.hpp"
 #include "pkm/mechanism/limbs.hpp"
+#include "pkm/stiffness/assembly.hpp"
 #include "machine_args.hpp"
 #include "upr_pru_aliases.hpp"
 
@@ -63,6 +64,52 @@ nlohmann::json side(const Mat6& C, const Vec6& D) {
   return {{"compliance", io::to_json(C)}, {"deformation", io::to_json_vector(D)}};
 }
 
+/// The check's JSON (`--json`): the pose, both sides, the errors, the verdict and the analytic
+/// side's conditioning.
+nlohmann::json check_json(const mechanism::Machine& m, const std::string& origin, const mechanism::PoseData& d,
+                          const Vec3& o_B, const Vec6& W, const fe::Options& fo, const fe::Comparison& c, double tol,
+                          const ConditioningNote& note, const std::string& out) {
+  const fe::WorstEntry worst = fe::worst_entry(c);
+  const bool agrees = worst.scaled <= tol;
+  nlohmann::json j;
+  j["machine"] = m.name;
+  j["origin"] = origin;
+  j["pose"] = io::pose_json(m, d);
+  j["actuators"] = io::actuators_json(m, d);
+  j["point_mm"] = {o_B.x(), o_B.y(), o_B.z()};
+  j["wrench_at_o"] = io::to_json_vector(W);
+  j["model"] = fe::to_string(fo.model);
+  if (fo.model == fe::ModelKind::solid) {
+    j["mesh"] = fe::to_string(fo.mesh);
+    j["coupling"] = fe::to_string(fo.coupling);
+  }
+  j["fe"] = side(c.fe.C_o, c.fe.D_o);
+  j["analytic"] = side(c.analytic.C_o, c.analytic.D_o);
+  j["relative_error"] = side(c.C_rel, c.D_rel);
+  j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
+  j["tolerance"] = tol;
+  j["scaled_error"] = io::to_json(c.C_scaled);
+  j["worst_entry"] = {{"name", worst.name()},     {"fe", worst.fe},
+                      {"analytic", worst.analytic}, {"scaled_error", worst.scaled},
+                      {"relative_error", worst.relative}};
+  j["agrees"] = agrees;
+  j["status"] = to_string(note.status);
+  if (note.status != PoseStatus::ok) j["status_reason"] = note.reason;
+  j["nodes"] = c.fe.nodes;
+  j["elements"] = c.fe.elements;
+  j["equations"] = c.fe.equations;
+  j["solver_seconds"] = c.fe.solver_seconds;
+  j["mesh_seconds"] = c.fe.mesh_seconds;
+  j["constraint_residual"] = c.fe.constraint_residual;
+  j["out_dir"] = out;
+  j["units"] = {{"compliance", "at o, rows/cols x y z rx ry rz: mm/N, 1/N, rad/(N*mm)"},
+                {"deformation", "dx dy dz (mm), rx ry rz (rad)"},
+                {"wrench_at_o", "N, N*mm"},
+                {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"},
+                {"scaled_error", "|fe_ij - analytic_ij| / sqrt(analytic_ii analytic_jj): the verdict's measure"}};
+  return j;
+}
+
 void run(const Options& o) {
   const auto resolved = resolve_machine(o.machine);
   const auto& m = resolved.machine;
@@ -83,6 +130,15 @@ void run(const Options& o) {
   const auto limbs = mechanism::stiffness_limbs(m, d);
   const Vec3 o_B = mechanism::reference_point(m, d);
   fe::find_ccx(fo.ccx);  // exit 2 before anything is written when ccx is missing
+  // the analytic side's conditioning, warned of as `pkm stiffness` does (a singular pose is an
+  // error here too, before anything is written)
+  const auto note = [&] {
+    try {
+      return warn_conditioning(m, task, stiffness::evaluate(limbs, o_B, W));
+    } catch (const PoseError& e) {
+      throw PoseError(e.status(), fmt::format("{}: pose {}: {}", m.name, describe_task(m, task), e.what()));
+    }
+  }();
   io::StagedDir staged(o.out);
   const auto c = [&] {
     try {
@@ -96,40 +152,7 @@ void run(const Options& o) {
   const bool agrees = worst.scaled <= tol;
 
   if (o.json) {
-    nlohmann::json j;
-    j["machine"] = m.name;
-    j["origin"] = resolved.origin;
-    j["pose"] = io::pose_json(m, d);
-    j["actuators"] = io::actuators_json(m, d);
-    j["point_mm"] = {o_B.x(), o_B.y(), o_B.z()};
-    j["wrench_at_o"] = io::to_json_vector(W);
-    j["model"] = fe::to_string(fo.model);
-    if (fo.model == fe::ModelKind::solid) {
-      j["mesh"] = fe::to_string(fo.mesh);
-      j["coupling"] = fe::to_string(fo.coupling);
-    }
-    j["fe"] = side(c.fe.C_o, c.fe.D_o);
-    j["analytic"] = side(c.analytic.C_o, c.analytic.D_o);
-    j["relative_error"] = side(c.C_rel, c.D_rel);
-    j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
-    j["tolerance"] = tol;
-    j["scaled_error"] = io::to_json(c.C_scaled);
-    j["worst_entry"] = {{"name", worst.name()},     {"fe", worst.fe},
-                        {"analytic", worst.analytic}, {"scaled_error", worst.scaled},
-                        {"relative_error", worst.relative}};
-    j["agrees"] = agrees;
-    j["nodes"] = c.fe.nodes;
-    j["elements"] = c.fe.elements;
-    j["equations"] = c.fe.equations;
-    j["solver_seconds"] = c.fe.solver_seconds;
-    j["mesh_seconds"] = c.fe.mesh_seconds;
-    j["constraint_residual"] = c.fe.constraint_residual;
-    j["out_dir"] = o.out;
-    j["units"] = {{"compliance", "at o, rows/cols x y z rx ry rz: mm/N, 1/N, rad/(N*mm)"},
-                  {"deformation", "dx dy dz (mm), rx ry rz (rad)"},
-                  {"wrench_at_o", "N, N*mm"},
-                  {"relative_error", "|fe - analytic| / |analytic| (zero entries: against their row/column scale)"},
-                  {"scaled_error", "|fe_ij - analytic_ij| / sqrt(analytic_ii analytic_jj): the verdict's measure"}};
+    const nlohmann::json j = check_json(m, resolved.origin, d, o_B, W, fo, c, tol, note, o.out);
     std::cout << j.dump(2) << "\n";
     std::cout.flush();
     fe::require_agreement(c, tol);  // exit 4 after the results
@@ -145,7 +168,9 @@ void run(const Options& o) {
              c.fe.nodes, c.fe.elements, c.fe.equations, c.fe.solver_seconds,
              fo.model == fe::ModelKind::solid ? fmt::format(", gmsh {:.2f} s", c.fe.mesh_seconds) : "",
              c.fe.constraint_residual);
-  fmt::print("deck, mesh and ccx output in {}\n\n", o.out);
+  fmt::print("deck, mesh and ccx output in {}\n", o.out);
+  fmt::print("status: {}{}\n\n", to_string(note.status),
+             note.status == PoseStatus::ok ? "" : " (" + note.reason + "; the linear model needs care here)");
   print_matrix("FE compliance at o (rows/cols x y z rx ry rz; mm/N, 1/N, rad/(N*mm)):", c.fe.C_o);
   print_matrix("analytic compliance at o:", c.analytic.C_o);
   print_matrix("relative error (%):", 100.0 * c.C_rel);

@@ -42,12 +42,7 @@ void run(const Options& o) {
     }
   }();
   // ill-conditioned: evaluated (exit 0), with a warning that says which criterion
-  const double size = mechanism::machine_size(m);
-  const PoseStatus status = stiffness::conditioning_status(res.conditioning.span, res.D_o, size);
-  const std::string reason = stiffness::ill_conditioned_reason(res.conditioning, res.D_o, size);
-  if (status == PoseStatus::ill_conditioned)
-    fmt::print(stderr, "pkm: warning (ill-conditioned): {}: {}; the linear results below need care\n",
-               describe_task(m, task), reason);
+  const auto [status, reason] = warn_conditioning(m, task, res);
   if (o.json) {
     auto j = io::stiffness_json(m, r.origin, d, limbs, res);
     j["status"] = to_string(status);

@@ -185,4 +185,16 @@ void warn_gravity(const mechanism::Machine& m) {
     fmt::print(stderr, "pkm: warning: {}: gravity |g| = {:g} m/s^2 (the file's unit is m/s^2: Earth's is 9.81)\n", m.name, g);
 }
 
+ConditioningNote warn_conditioning(const mechanism::Machine& m, const std::vector<double>& task,
+                                   const stiffness::Result& res) {
+  const double size = mechanism::machine_size(m);
+  ConditioningNote n;
+  n.status = stiffness::conditioning_status(res.conditioning.span, res.D_o, size);
+  n.reason = stiffness::ill_conditioned_reason(res.conditioning, res.D_o, size);
+  if (n.status == PoseStatus::ill_conditioned)
+    fmt::print(stderr, "pkm: warning (ill-conditioned): {}: {}; the linear results below need care\n",
+               describe_task(m, task), n.reason);
+  return n;
+}
+
 }  // namespace pkm::cli

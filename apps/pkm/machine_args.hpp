@@ -15,6 +15,7 @@
 #include "pkm/machines/registry.hpp"
 #include "pkm/mechanism/model.hpp"
 #include "pkm/mechanism/pose.hpp"
+#include "pkm/stiffness/assembly.hpp"
 
 namespace pkm::cli {
 
@@ -70,6 +71,16 @@ using io::task_unit;
 /// file's range, N or 41 points) -> (task index, values in internal units). The ends are checked
 /// against the file's range (check_range, strict as --strict-ranges).
 std::pair<int, std::vector<double>> parse_grid(const mechanism::Machine& m, const std::string& text, bool strict);
+
+/// The conditioning status of the stiffness evaluated at a pose (ok or ill_conditioned, as
+/// stiffness::conditioning_status()) and its reason; when ill-conditioned, a warning on stderr
+/// naming the pose and the criterion (`pkm stiffness` and `fe-check` print the same one).
+struct ConditioningNote {
+  PoseStatus status = PoseStatus::ok;
+  std::string reason;
+};
+ConditioningNote warn_conditioning(const mechanism::Machine& m, const std::vector<double>& task,
+                                   const stiffness::Result& res);
 
 /// A warning on stderr when the file's gravity is not of the size of a planet's (0.1 .. 100 m/s^2,
 /// or zero): a gravity written in mm/s^2 would make every weight 1000 times too large.

@@ -624,11 +624,12 @@ double closure_tolerance(double tolerance, double scale) {
   return std::min(std::max(tolerance, 16 * eps * scale), 1e-13 * scale);
 }
 
-/// False (status unreachable, the message naming the limb) when a limb of R, U and S joints
-/// (after any slides at the base) cannot span the target by its link lengths (LimbReach), beyond
-/// them by 1e-6 L: there no configuration closes its loop, and the continuation would only fail
-/// (its least-squares residual stays near that excess, far above boundary_singular()'s
-/// threshold). Nothing of the configuration is changed; no allocation unless the pose is refused.
+/// False (status unreachable, the message naming the limb farthest beyond its bound) when a limb
+/// of R, U and S joints (after any slides at the base) cannot span the target by its link lengths
+/// (LimbReach), beyond them by 1e-6 L: there no configuration closes its loop, and the
+/// continuation would only fail (its least-squares residual stays near that excess, far above
+/// boundary_singular()'s threshold). Nothing of the configuration is changed; no allocation
+/// unless the pose is refused.
 bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vector<double>& task) {
   Vec6 target = d.pose;
   for (std::size_t i = 0; i < task.size(); ++i)
@@ -636,6 +637,10 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
   const double slack = 1e-6 * w.L;
   bool have_motion = false;
   Mat3 Rm = Mat3::Identity();  // the platform's rotation from home at the target (whole pose)
+  // the limb farthest beyond its bound (the message names it), its distance and whether too far
+  int worst = -1;
+  double worst_excess = 0, worst_dist = 0;
+  bool worst_far = false;
   for (std::size_t i = 0; i < m.limbs.size(); ++i) {
     const LimbReach& r = w.limbs[i].reach;
     if (!r.bounded) continue;
@@ -653,25 +658,32 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
     for (int q = 0; q < r.n_span; ++q)
       v -= r.span[static_cast<std::size_t>(q)].dot(v) * r.span[static_cast<std::size_t>(q)];
     const double dist = v.norm();
-    const bool far = dist > r.sum + slack;
-    const bool near = r.whole_pose && r.first == 0 && dist < 2 * r.longest - r.sum - slack;
-    if (!far && !near) continue;
-    d.status = PoseStatus::unreachable;
-    const auto& joints = m.limbs[i].joints;
-    const auto& J0 = joints[static_cast<std::size_t>(r.first)];
-    const std::string from = r.first == 0
-                                 ? "its joint " + J0.name
-                                 : fmt::format("the {} its joint {} slides {}", r.n_span == 2 ? "plane" : "line",
-                                               J0.name, r.n_span == 2 ? "in" : "along");
-    d.message = fmt::format(
-        "pose {} is unreachable: the limbs cannot meet the platform (limb {} would have to span {}{:.6g} mm from "
-        "{} to {}, {} its links {}, {:.6g} mm)",
-        task_text(m, task), m.limbs[i].name, r.whole_pose ? "" : "at least ", dist, from,
-        r.whole_pose ? "its joint " + joints.back().name : std::string("the platform origin"),
-        far ? "more than" : "less than", far ? "reach" : "fold to", far ? r.sum : 2 * r.longest - r.sum);
-    return false;
+    const double beyond = dist - r.sum;  // > 0: too far
+    const double within = r.whole_pose && r.first == 0 ? 2 * r.longest - r.sum - dist : 0.0;  // > 0: too near
+    const double excess = std::max(beyond, within);
+    if (excess > slack && excess > worst_excess) {
+      worst = static_cast<int>(i);
+      worst_excess = excess;
+      worst_dist = dist;
+      worst_far = beyond >= within;
+    }
   }
-  return true;
+  if (worst < 0) return true;
+  d.status = PoseStatus::unreachable;
+  const LimbReach& r = w.limbs[static_cast<std::size_t>(worst)].reach;
+  const auto& joints = m.limbs[static_cast<std::size_t>(worst)].joints;
+  const auto& J0 = joints[static_cast<std::size_t>(r.first)];
+  const std::string from = r.first == 0 ? "its joint " + J0.name
+                                        : fmt::format("the {} its joint {} slides {}", r.n_span == 2 ? "plane" : "line",
+                                                      J0.name, r.n_span == 2 ? "in" : "along");
+  d.message = fmt::format(
+      "pose {} is unreachable: the limbs cannot meet the platform (limb {} would have to span {}{:.6g} mm from {} "
+      "to {}, {} its links {}, {:.6g} mm)",
+      task_text(m, task), m.limbs[static_cast<std::size_t>(worst)].name, r.whole_pose ? "" : "at least ", worst_dist,
+      from, r.whole_pose ? "its joint " + joints.back().name : std::string("the platform origin"),
+      worst_far ? "more than" : "less than", worst_far ? "reach" : "fold to",
+      worst_far ? r.sum : 2 * r.longest - r.sum);
+  return false;
 }
 
 }  // namespace

@@ -41,6 +41,16 @@ python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees
 expect 0 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance 1e-4 --out "$T/loose" --json
 python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["agrees"] is True and j["worst_entry"]["scaled_error"] < 1e-4' "$T/out" \
   || fail "JSON of an agreeing check"
+# the analytic side's conditioning: an ok pose says so; a wrench far beyond the small-displacement
+# range is warned of on stderr as by `pkm stiffness` (exit 0: the check ran) and in the JSON
+grep -q '"status": "ok"' "$T/out" || fail "JSON of an ok pose lacks its status"
+expect 0 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1e9,0,0,0 --out "$T/ill" --json
+grep -q "^pkm: warning (ill-conditioned): beta = 0 deg, gamma = 0 deg, z = 400 mm: .*small-displacement range" "$T/err" \
+  || { cat "$T/err"; fail "no ill-conditioned warning from fe-check"; }
+python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["status"] == "ill-conditioned" and "small-displacement" in j["status_reason"]' "$T/out" \
+  || fail "JSON of an ill-conditioned pose lacks status / status_reason"
+expect 0 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1e9,0,0,0 --out "$T/ill_text"
+grep -q "^status: ill-conditioned (" "$T/out" || fail "no status line in fe-check's text output"
 # bad tolerances: exit 2 before anything is written
 for tol in 0 -1e-3 nan inf abc 1e-3,2; do
   expect 2 fe-check --machine 2upr-pru --beta 0 --gamma 0 --z 400 --wrench 0,0,1,0,0,0 --tolerance "$tol" --out "$T/badtol"

@@ -125,28 +125,32 @@ TEST(Status, ReachCheckWithSlidesNamesTheLineOrPlane) {
     return d.message;
   };
   mech::PoseData d;
-  // a 6-PUS: leg1's rail is the line y = -300, z = 0 mm along x; its S centre at the pose
-  // (0, 0, 750 mm, no rotation) is (-26.05, -147.72, 750) mm; its leg is 485.478 mm long
+  // a 6-PUS at (0, 0, 750 mm), no rotation: every leg is beyond its reach from its rail; the
+  // message names the one farthest beyond. leg1 (rail y = -300, z = 0 mm along x; its S centre
+  // at (-26.05, -147.72, 750) mm, its leg 485.478 mm) is beyond by 279.8 mm; leg3 (rail y = 0,
+  // z = 0; S centre (-114.91, 96.42, 750) mm, leg 470.953 mm) by 285.2 mm
   const auto hexa = io::load_format1(kData + "/hexaglide_6pus.yaml");
-  const std::string far = fmt::format("{:.6g}", std::hypot(-147.721162952 + 300, 750.0));
+  const std::string far = fmt::format("{:.6g}", std::hypot(96.418141453, 750.0));
+  const std::string leg3 = fmt::format("{:.6g}", std::sqrt(300.0 * 300 + 96.418141453 * 96.418141453 + 350.0 * 350));
   std::string msg = refused(hexa, {0, 0, 750, 0, 0, 0}, d);
-  EXPECT_TRUE(contains(msg, "limb leg1 would have to span " + far +
-                                " mm from the line its joint U1 slides along to its joint S1, more than its links "
-                                "reach, 485.478 mm"))
+  EXPECT_TRUE(contains(msg, "limb leg3 would have to span " + far +
+                                " mm from the line its joint U3 slides along to its joint S3, more than its links "
+                                "reach, " + leg3 + " mm"))
       << msg;
   // z = 400 mm (home 350): within the legs' reach, the check lets it through
   EXPECT_NE(close(hexa, {0, 0, 400, 0, 0, 0}, d), PoseStatus::unreachable) << d.message;
-  // a second slide along y under leg1's Hooke joint: the plane z = 0
+  // a second slide along y under every Hooke joint: the plane z = 0, 750 mm below every S centre
   std::ifstream in(kData + "/hexaglide_6pus.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string u1 = "      - {name: U1, type: U,";
-  ASSERT_NE(text.find(u1), std::string::npos);
-  text.replace(text.find(u1), 0, "      - {name: Q1, type: P, axis: [0, 1, 0]}\n");
-  const auto plane = io::parse_format1(text, "6-PUS with an XY slide");
+  for (int i = 1; i <= 6; ++i) {
+    const std::string u = fmt::format("      - {{name: U{}, type: U,", i);
+    ASSERT_NE(text.find(u), std::string::npos);
+    text.replace(text.find(u), 0, fmt::format("      - {{name: Q{}, type: P, axis: [0, 1, 0]}}\n", i));
+  }
+  const auto plane = io::parse_format1(text, "6-PUS with XY slides");
   msg = refused(plane, {0, 0, 750, 0, 0, 0}, d);
-  EXPECT_TRUE(contains(msg,
-                       "limb leg1 would have to span 750 mm from the plane its joint U1 slides in to its "
-                       "joint S1"))
+  EXPECT_TRUE(contains(msg, "limb leg3 would have to span 750 mm from the plane its joint U3 slides in to its "
+                            "joint S3, more than its links reach, " + leg3 + " mm"))
       << msg;
   // the 2-UPR-PRU: z only is known; the PRU limb's rail (z = 0) is at most its link (550 mm)
   // and the platform's A3 (172.5 mm) from the platform origin
