@@ -4,12 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <vector>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "command.hpp"
 #include "common.hpp"
+#include "machine_args.hpp"
 #include "pkm/core/units.hpp"
 #include "pkm/fe/check.hpp"
 #include "pkm/io/json.hpp"
@@ -17,7 +18,6 @@
 #include "pkm/mechanism/chain.hpp"
 #include "pkm/mechanism/limbs.hpp"
 #include "pkm/stiffness/assembly.hpp"
-#include "machine_args.hpp"
 #include "upr_pru_aliases.hpp"
 
 namespace pkm::cli {
@@ -89,8 +89,10 @@ nlohmann::json check_json(const mechanism::Machine& m, const std::string& origin
   j["max_relative_error"] = {{"compliance", c.max_C_rel}, {"deformation", c.max_D_rel}};
   j["tolerance"] = tol;
   j["scaled_error"] = io::to_json(c.C_scaled);
-  j["worst_entry"] = {{"name", worst.name()},     {"fe", worst.fe},
-                      {"analytic", worst.analytic}, {"scaled_error", worst.scaled},
+  j["worst_entry"] = {{"name", worst.name()},
+                      {"fe", worst.fe},
+                      {"analytic", worst.analytic},
+                      {"scaled_error", worst.scaled},
                       {"relative_error", worst.relative}};
   j["agrees"] = agrees;
   j["status"] = to_string(note.status);

@@ -658,7 +658,7 @@ bool within_reach(const Machine& m, PoseData& d, const Work& w, const std::vecto
     for (int q = 0; q < r.n_span; ++q)
       v -= r.span[static_cast<std::size_t>(q)].dot(v) * r.span[static_cast<std::size_t>(q)];
     const double dist = v.norm();
-    const double beyond = dist - r.sum;  // > 0: too far
+    const double beyond = dist - r.sum;                                                       // > 0: too far
     const double within = r.whole_pose && r.first == 0 ? 2 * r.longest - r.sum - dist : 0.0;  // > 0: too near
     const double excess = std::max(beyond, within);
     if (excess > slack && excess > worst_excess) {

@@ -135,7 +135,8 @@ TEST(Status, ReachCheckWithSlidesNamesTheLineOrPlane) {
   std::string msg = refused(hexa, {0, 0, 750, 0, 0, 0}, d);
   EXPECT_TRUE(contains(msg, "limb leg3 would have to span " + far +
                                 " mm from the line its joint U3 slides along to its joint S3, more than its links "
-                                "reach, " + leg3 + " mm"))
+                                "reach, " +
+                                leg3 + " mm"))
       << msg;
   // z = 400 mm (home 350): within the legs' reach, the check lets it through
   EXPECT_NE(close(hexa, {0, 0, 400, 0, 0, 0}, d), PoseStatus::unreachable) << d.message;
@@ -149,8 +150,10 @@ TEST(Status, ReachCheckWithSlidesNamesTheLineOrPlane) {
   }
   const auto plane = io::parse_format1(text, "6-PUS with XY slides");
   msg = refused(plane, {0, 0, 750, 0, 0, 0}, d);
-  EXPECT_TRUE(contains(msg, "limb leg3 would have to span 750 mm from the plane its joint U3 slides in to its "
-                            "joint S3, more than its links reach, " + leg3 + " mm"))
+  EXPECT_TRUE(contains(msg,
+                       "limb leg3 would have to span 750 mm from the plane its joint U3 slides in to its "
+                       "joint S3, more than its links reach, " +
+                           leg3 + " mm"))
       << msg;
   // the 2-UPR-PRU: z only is known; the PRU limb's rail (z = 0) is at most its link (550 mm)
   // and the platform's A3 (172.5 mm) from the platform origin
