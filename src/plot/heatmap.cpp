@@ -88,7 +88,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     const double x0 = p.x.front() - 0.5 * dx, x1 = p.x.back() + 0.5 * dx;
     const double y0 = p.y.front() - 0.5 * dy, y1 = p.y.back() + 0.5 * dy;
     const double vx = left + ip * (pw + gap);
-    plvpor(vx, vx + pw, 0.17, 0.88);
+    plvpor(vx, vx + pw, 0.22, 0.88);
     plwind(x0, x1, y0, y1);
     // image of the valid cells (invalid ones drawn at the bottom of the scale, then covered)
     std::vector<PLFLT> data(nx * ny);
@@ -132,7 +132,7 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
     pllab(style.x_label.c_str(), ip == 0 ? style.y_label.c_str() : "", p.title.c_str());
   }
   // colour bar beside the last panel
-  plvpor(right + 25.0 / w, right + 45.0 / w, 0.17, 0.88);
+  plvpor(right + 25.0 / w, right + 45.0 / w, 0.22, 0.88);
   plwind(0, 1, lo, hi);
   const int steps = 128;
   for (int k = 0; k < steps; ++k) {
@@ -147,11 +147,10 @@ void heatmaps(const std::string& file, const std::vector<HeatmapPanel>& panels, 
   plmtex("r", 4.2, 0.5, 0.5, (style.log_scale ? "log#d10#u " + style.value_label : style.value_label).c_str());
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0, 1, 0, 1);
-  plschr(0, 0.65 * text);
-  plptex(1.0 - 8.0 / w, 0.13, 1, 0, 1.0, "grey: unreachable");
-  plptex(1.0 - 8.0 / w, 0.09, 1, 0, 1.0, "black: singular");
-  plptex(1.0 - 8.0 / w, 0.05, 1, 0, 1.0, "orange: joint limit");
-  plptex(1.0 - 8.0 / w, 0.01, 1, 0, 1.0, "hatched: ill-conditioned");
+  // the key to the status colours: one line along the bottom, below the axis labels
+  plschr(0, 0.7 * text);
+  plptex(1.0 - 12.0 / w, 0.035, 1, 0, 1.0,
+         "grey: unreachable    black: singular    orange: joint limit    hatched: ill-conditioned");
 }
 
 }  // namespace pkm::plot
