@@ -8,6 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
+#include <array>
+#include <algorithm>
 
 #include "command.hpp"
 #include "common.hpp"
@@ -16,6 +20,7 @@
 #include "pkm/io/json.hpp"
 #include "pkm/io/output.hpp"
 #include "pkm/mechanism/chain.hpp"
+#include "pkm/mechanism/closure.hpp"
 #include "pkm/mechanism/limbs.hpp"
 #include "pkm/mechanism/mobility.hpp"
 #include "pkm/mechanism/pose.hpp"
@@ -116,6 +121,70 @@ void report_masses(const mechanism::Machine& m) {
              mass / units::kg, drives, drives == 1 ? "" : "s", g.x(), g.y(), g.z());
 }
 
+/// The corners of the task ranges and their centre, each closed from home: how many close (and
+/// the statuses of those that do not), and the range of every pose coordinate that is not a task
+/// coordinate over the poses that close. A platform meant to translate shows whether its angles
+/// stay at home (a U joint's axes in the wrong order tilt it, and the mobility test cannot see it);
+/// parasitic motions show their size.
+void report_ranges(const mechanism::Machine& m) {
+  std::vector<std::size_t> ranged;
+  std::vector<double> centre;
+  for (std::size_t i = 0; i < m.task.size(); ++i) {
+    const auto& t = m.task[i];
+    const bool r = t.has_range && t.max > t.min;
+    if (r) ranged.push_back(i);
+    centre.push_back(r ? 0.5 * (t.min + t.max) : t.pose_index >= 0 ? m.home(t.pose_index) : 0.0);
+  }
+  if (ranged.empty()) return;
+  std::array<bool, 6> is_task{};
+  for (const auto& t : m.task)
+    if (t.pose_index >= 0) is_task[static_cast<std::size_t>(t.pose_index)] = true;
+  std::array<double, 6> lo, hi;
+  lo.fill(INFINITY);
+  hi.fill(-INFINITY);
+  std::size_t counts[5] = {0, 0, 0, 0, 0}, poses = 0;
+  std::string first_failed;
+  const std::size_t corners = std::size_t{1} << ranged.size();
+  for (std::size_t c = 0; c <= corners; ++c) {  // (c == corners: the centre)
+    std::vector<double> task = centre;
+    if (c < corners)
+      for (std::size_t b = 0; b < ranged.size(); ++b) {
+        const auto& t = m.task[ranged[b]];
+        task[ranged[b]] = (c >> b) & 1 ? t.max : t.min;
+      }
+    mechanism::PoseData d;
+    mechanism::reset_to_home(m, d);
+    const PoseStatus s = mechanism::close_loops(m, task, d);
+    ++poses;
+    ++counts[static_cast<std::size_t>(s) < 5 ? static_cast<std::size_t>(s) : 1];
+    if (s != PoseStatus::ok && first_failed.empty())
+      first_failed = fmt::format("{} at {}", to_string(s), describe_task(m, task));
+    if (s != PoseStatus::ok && s != PoseStatus::limit) continue;
+    for (std::size_t k = 0; k < 6; ++k) {
+      lo[k] = std::min(lo[k], d.pose(static_cast<Eigen::Index>(k)));
+      hi[k] = std::max(hi[k], d.pose(static_cast<Eigen::Index>(k)));
+    }
+  }
+  std::vector<std::string> st;
+  const char* names[5] = {"ok", "unreachable", "singular", "ill-conditioned", "limit"};
+  for (std::size_t k = 0; k < 5; ++k)
+    if (counts[k]) st.push_back(fmt::format("{} {}", counts[k], names[k]));
+  fmt::print("over the ranges ({} corners and the centre, each closed from home): {}{}\n", corners, fmt::join(st, ", "),
+             first_failed.empty() ? "" : fmt::format(" (the first not ok: {})", first_failed));
+  std::vector<std::string> moved;
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (is_task[k] || !(lo[k] <= hi[k])) continue;
+    const bool angle = k >= 3;
+    const double scale = angle ? units::deg : 1.0, tiny = 1e-9 * (angle ? 1.0 : mechanism::machine_size(m));
+    auto v = [&](double x) { return std::abs(x) < tiny ? std::string("0") : fmt::format("{:.6g}", x / scale); };
+    moved.push_back(lo[k] == hi[k] || hi[k] - lo[k] < tiny
+                        ? fmt::format("{} {} {}", m.coordinate_names[k], v(lo[k]), angle ? "deg" : "mm")
+                        : fmt::format("{} [{}, {}] {}", m.coordinate_names[k], v(lo[k]), v(hi[k]), angle ? "deg" : "mm"));
+  }
+  if (!moved.empty())
+    fmt::print("  the other pose coordinates there: {}\n", fmt::join(moved, ", "));
+}
+
 // long-function: the check report of one machine, printed in order (name, parameters, coordinates,
 // task, mobility, home, limbs, stiffness at home, drawing); left whole in issue 15, whose item 3
 // changes how it prints actuator values.
@@ -188,6 +257,7 @@ void run(const Options& o) {
   }
   report_masses(m);
   report_limits(m);
+  report_ranges(m);
   std::optional<stiffness::Result> res_home;
   if (singular.empty()) {
     Vec6 W = Vec6::Zero();

@@ -21,6 +21,27 @@ for m in 2upr-pru 3-prs 3ptt-2r exechon stewart tricept 3-rrr hexaglide; do
 done
 expect_exit 0 'actuators at home: P1 (leg1) = 316.2278 mm' "$PKM" machine check "$DEMO" --no-figure
 
+# the corners of the ranges, closed from home: a linear delta's platform does not turn; with its
+# platform Hooke joints' two axes swapped (the mobility test passes alike) it does, and four
+# corners do not close; the 3-PRS's parasitic motion is shown
+DELTA="$SRC/tests/data/new_user_linear_delta.yaml"
+expect_exit 0 'over the ranges (8 corners and the centre, each closed from home): 9 ok' "$PKM" machine check "$DELTA" --no-figure
+grep -q "^  the other pose coordinates there: a 0 deg, b 0 deg, c 0 deg$" "$TMP/stdout" \
+  || { echo "FAIL: the delta's platform angles over its ranges"; cat "$TMP/stdout"; fails=$((fails+1)); }
+python3 - "$DELTA" "$TMP/delta_swapped.yaml" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+# Up_i: axes [[n], [t]] -> [[t], [n]]
+s, k = re.subn(r'(name: Up\d, type: U, at: \[[^]]*\], axes: )\[(\[[^]]*\]), (\[[^]]*\])\]', r'\1[\3, \2]', s)
+assert k == 3, k
+open(sys.argv[2], "w").write(s)
+PY
+expect_exit 0 'over the ranges (8 corners and the centre, each closed from home): 5 ok, 4 unreachable' "$PKM" machine check "$TMP/delta_swapped.yaml" --no-figure
+grep -q "^  the other pose coordinates there: a \[-6.86112, 6.86112\] deg" "$TMP/stdout" \
+  || { echo "FAIL: the swapped delta's platform turn"; cat "$TMP/stdout"; fails=$((fails+1)); }
+expect_exit 0 'the other pose coordinates there: x [-3.57143, 0] mm, y [-24.7436, 24.7436] mm, c [-8.21321, 8.21321] deg' \
+  "$PKM" machine check "$SRC/machines/3-prs.yaml" --no-figure
+
 # stiffness on the spec's example: the numbers the spec prints (parasitic motion, actuators)
 expect_exit 0 '"point_mm"' "$PKM" stiffness --machine "$DEMO" --pose z=320,a=5,b=-4 --wrench $W --json
 python3 - "$TMP/stdout" <<'PY' || { echo "FAIL: 3-RPS JSON"; fails=$((fails+1)); }
