@@ -5,13 +5,13 @@
 #include <fmt/ranges.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-#include <array>
-#include <algorithm>
 
 #include "command.hpp"
 #include "common.hpp"
@@ -177,12 +177,12 @@ void report_ranges(const mechanism::Machine& m) {
     const bool angle = k >= 3;
     const double scale = angle ? units::deg : 1.0, tiny = 1e-9 * (angle ? 1.0 : mechanism::machine_size(m));
     auto v = [&](double x) { return std::abs(x) < tiny ? std::string("0") : fmt::format("{:.6g}", x / scale); };
-    moved.push_back(lo[k] == hi[k] || hi[k] - lo[k] < tiny
-                        ? fmt::format("{} {} {}", m.coordinate_names[k], v(lo[k]), angle ? "deg" : "mm")
-                        : fmt::format("{} [{}, {}] {}", m.coordinate_names[k], v(lo[k]), v(hi[k]), angle ? "deg" : "mm"));
+    moved.push_back(
+        lo[k] == hi[k] || hi[k] - lo[k] < tiny
+            ? fmt::format("{} {} {}", m.coordinate_names[k], v(lo[k]), angle ? "deg" : "mm")
+            : fmt::format("{} [{}, {}] {}", m.coordinate_names[k], v(lo[k]), v(hi[k]), angle ? "deg" : "mm"));
   }
-  if (!moved.empty())
-    fmt::print("  the other pose coordinates there: {}\n", fmt::join(moved, ", "));
+  if (!moved.empty()) fmt::print("  the other pose coordinates there: {}\n", fmt::join(moved, ", "));
 }
 
 // long-function: the check report of one machine, printed in order (name, parameters, coordinates,
