@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // (CLI11's own words, with the prefix every other error of pkm has)
+    fmt::print(stderr, "pkm: error: {}\nRun with --help for more information.\n", e.what());
     return 2;
   } catch (const pkm::InvalidInput& e) {
     fmt::print(stderr, "pkm: error: {}\n", e.what());
