@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <set>
 
@@ -137,12 +138,19 @@ std::optional<double> Format1Reader::number(const YAML::Node& node, const std::s
     }
   }
   const char* sep = *unit ? " " : "";
+  // a value from an expression names it, so that a bad parameter is found where it is defined
+  auto from = [&]() -> std::string {
+    char* end = nullptr;
+    (void)std::strtod(s.c_str(), &end);
+    if (end && *end == '\0' && end != s.c_str()) return "";
+    return fmt::format(" (the value of '{}')", printable(s, 80));
+  };
   if (sign == Sign::positive && !(v > 0)) {
-    problem(node, fmt::format("'{}' must be positive, got {}{}{}", where, v, sep, unit));
+    problem(node, fmt::format("'{}' must be positive, got {}{}{}{}", where, v, sep, unit, from()));
     return std::nullopt;
   }
   if (sign == Sign::nonnegative && !(v >= 0)) {
-    problem(node, fmt::format("'{}' must not be negative, got {}{}{}", where, v, sep, unit));
+    problem(node, fmt::format("'{}' must not be negative, got {}{}{}{}", where, v, sep, unit, from()));
     return std::nullopt;
   }
   return v;

@@ -347,6 +347,18 @@ TEST(MachineFormat1, AFailedParameterIsReportedOnceNotAtEveryUse) {
   EXPECT_NE(e.find("(1 problem)"), std::string::npos) << e;  // not again at home.z, R1.at, S1.at
 }
 
+TEST(MachineFormat1, AnImpossibleValueNamesTheExpressionItCameFrom) {
+  // a parameter that is a valid number but no valid diameter is reported where it is used, with
+  // the expression, so that the parameter is found; a literal value is quoted as before
+  std::string e = error_of(replaced(kGood, "{l: 100, d: 20}", "{l: 100, d: -12}"));
+  EXPECT_NE(e.find("section.d' must be positive, got -12 mm (the value of 'd')"), std::string::npos) << e;
+  e = error_of(replaced(kGood, "section: {d: d}", "section: {d: -12}"));
+  EXPECT_NE(e.find("section.d' must be positive, got -12 mm"), std::string::npos) << e;
+  EXPECT_EQ(e.find("the value of"), std::string::npos) << e;
+  e = error_of(replaced(kGood, "section: {d: d}", "section: {d: \"d - 2*l\"}"));
+  EXPECT_NE(e.find("got -180 mm (the value of 'd - 2*l')"), std::string::npos) << e;
+}
+
 TEST(MachineFormat1, NotYamlOrNotAMap) {
   EXPECT_NE(error_of("format: [unclosed\n").find("not a valid YAML file"), std::string::npos);
   EXPECT_NE(error_of("- just\n- a list\n").find("must be a YAML map"), std::string::npos);
