@@ -142,7 +142,7 @@ void report_ranges(const mechanism::Machine& m) {
   std::array<double, 6> lo, hi;
   lo.fill(INFINITY);
   hi.fill(-INFINITY);
-  std::size_t counts[5] = {0, 0, 0, 0, 0}, poses = 0;
+  std::size_t counts[5] = {0, 0, 0, 0, 0};
   std::string first_failed;
   const std::size_t corners = std::size_t{1} << ranged.size();
   for (std::size_t c = 0; c <= corners; ++c) {  // (c == corners: the centre)
@@ -155,7 +155,6 @@ void report_ranges(const mechanism::Machine& m) {
     mechanism::PoseData d;
     mechanism::reset_to_home(m, d);
     const PoseStatus s = mechanism::close_loops(m, task, d);
-    ++poses;
     ++counts[static_cast<std::size_t>(s) < 5 ? static_cast<std::size_t>(s) : 1];
     if (s != PoseStatus::ok && first_failed.empty())
       first_failed = fmt::format("{} at {}", to_string(s), describe_task(m, task));
