@@ -17,7 +17,6 @@
 #include "pkm/io/output.hpp"
 #include "pkm/mechanism/chain.hpp"
 #include "pkm/mechanism/limbs.hpp"
-#include "pkm/stiffness/assembly.hpp"
 #include "upr_pru_aliases.hpp"
 
 namespace pkm::cli {
@@ -132,24 +131,19 @@ void run(const Options& o) {
   const auto limbs = mechanism::stiffness_limbs(m, d);
   const Vec3 o_B = mechanism::reference_point(m, d);
   fe::find_ccx(fo.ccx);  // exit 2 before anything is written when ccx is missing
-  // the analytic side's conditioning, warned of as `pkm stiffness` does (a singular pose is an
-  // error here too, before anything is written)
-  const auto note = [&] {
-    try {
-      return warn_conditioning(m, task, stiffness::evaluate(limbs, o_B, W));
-    } catch (const PoseError& e) {
-      throw PoseError(e.status(), fmt::format("{}: pose {}: {}", m.name, describe_task(m, task), e.what()));
-    }
-  }();
   io::StagedDir staged(o.out);
   const auto c = [&] {
     try {
       return fe::compare(limbs, o_B, W, fo, staged.path("."));
     } catch (const ToolError& e) {
       throw ToolError(e.exit_code(), without_staged_paths(e.what(), staged.folder()));
+    } catch (const PoseError& e) {  // (a singular pose: before any file is written) name the pose
+      throw PoseError(e.status(), fmt::format("{}: pose {}: {}", m.name, describe_task(m, task), e.what()));
     }
   }();
   staged.commit();
+  // the analytic side's conditioning (compare() evaluated it), warned of as `pkm stiffness` does
+  const ConditioningNote note = warn_conditioning(m, task, c.analytic);
   const fe::WorstEntry worst = fe::worst_entry(c);
   const bool agrees = worst.scaled <= tol;
 

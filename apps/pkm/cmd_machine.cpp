@@ -145,6 +145,8 @@ void report_ranges(const mechanism::Machine& m) {
   std::size_t counts[5] = {0, 0, 0, 0, 0};
   std::string first_failed;
   const std::size_t corners = std::size_t{1} << ranged.size();
+  mechanism::PoseData home, d;
+  mechanism::reset_to_home(m, home);  // (once: each corner starts from a copy)
   for (std::size_t c = 0; c <= corners; ++c) {  // (c == corners: the centre)
     std::vector<double> task = centre;
     if (c < corners)
@@ -152,8 +154,7 @@ void report_ranges(const mechanism::Machine& m) {
         const auto& t = m.task[ranged[b]];
         task[ranged[b]] = (c >> b) & 1 ? t.max : t.min;
       }
-    mechanism::PoseData d;
-    mechanism::reset_to_home(m, d);
+    d = home;
     const PoseStatus s = mechanism::close_loops(m, task, d);
     ++counts[static_cast<std::size_t>(s) < 5 ? static_cast<std::size_t>(s) : 1];
     if (s != PoseStatus::ok && first_failed.empty())
